@@ -15,6 +15,8 @@ validate(config, "workflow/schemas/config.schema.yaml")
 include: "workflow/rules/common.smk"
 include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/validation.smk"
+include: "workflow/rules/drag.smk"
+include: "workflow/rules/phase_plane.smk"
 include: "workflow/rules/trajectories.smk"
 include: "workflow/rules/video.smk"
 
@@ -25,6 +27,9 @@ rule all:
         rules.solver_validation_table.output,
         rules.solver_convergence_figure.output,
         rules.free_swimming_movie.output,
+        rules.drag_difference_table.output,
+        phase_plane_figures(),
+        rules.phase_plane_summary.output,
         rules.video_frames_figure.output,
         rules.beat_parameters_table.output,
         rules.fourier_spectrum_figure.output,

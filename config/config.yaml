@@ -23,6 +23,61 @@ free_swimming:
   steps_per_beat: 40
   movie_fps: 20
 
+drag_difference:
+  h: [0.6, 0.8, 1.0, 1.2]
+  theta_over_pi: [0.2, 0.3, 0.4, 0.5]
+  body_lengths: [0.11, 0.44, 0.77, 1.1]
+  body_length_theta_over_pi: 0.4
+
+phase_planes:
+  n_phases: 16
+  contact_gap: 0.001
+  trajectory_duration: 60.0
+  trajectory_step: 0.05
+  planes:
+    puller:
+      title: "Puller (Fig. 6a)"
+      mode: puller
+      body_volume_factor: 1.0
+      h: {start: 0.3, stop: 3.0, points: 19}
+      theta_over_pi: {start: 0.0, stop: 1.0, points: 21}
+      starts: [[0.1, 2.9], [0.2, 2.9], [0.3, 2.9], [0.4, 2.9], [0.45, 2.9], [0.5, 2.9], [0.55, 2.9],
+               [0.6, 2.9], [0.7, 2.9], [0.8, 2.9], [0.9, 2.9], [0.5, 0.45], [0.55, 0.6], [0.6, 0.8],
+               [0.65, 1.0], [0.7, 1.2], [0.45, 0.7]]
+    puller_zoom:
+      title: "Puller near the wall (Fig. 6b)"
+      mode: puller
+      body_volume_factor: 1.0
+      h: {start: 0.3, stop: 1.2, points: 19}
+      theta_over_pi: {start: 0.25, stop: 0.75, points: 21}
+      starts: [[0.3, 1.15], [0.35, 1.15], [0.4, 1.15], [0.45, 1.15], [0.48, 1.15], [0.5, 1.15],
+               [0.52, 1.15], [0.55, 1.15], [0.45, 0.6], [0.48, 0.45], [0.5, 0.42], [0.52, 0.5]]
+    pusher:
+      title: "Pusher (Fig. 7)"
+      mode: pusher
+      body_volume_factor: 1.0
+      h: {start: 0.3, stop: 3.0, points: 19}
+      theta_over_pi: {start: 0.0, stop: 1.0, points: 21}
+      starts: [[0.1, 2.9], [0.2, 2.9], [0.3, 2.9], [0.4, 2.9], [0.45, 2.9], [0.5, 2.9], [0.55, 2.9],
+               [0.6, 2.9], [0.7, 2.9], [0.8, 2.9], [0.9, 2.9], [0.4, 1.0], [0.6, 1.0], [0.35, 1.5],
+               [0.65, 1.5]]
+    reduced_puller:
+      title: "Puller, body volume / 100 (§3.4)"
+      mode: puller
+      body_volume_factor: 0.01
+      h: {start: 0.2, stop: 3.0, points: 15}
+      theta_over_pi: {start: 0.0, stop: 1.0, points: 11}
+      starts: [[0.2, 2.9], [0.3, 2.9], [0.4, 2.9], [0.5, 2.9], [0.6, 2.9], [0.7, 2.9], [0.8, 2.9],
+               [0.5, 0.5], [0.6, 0.6]]
+    reduced_pusher:
+      title: "Pusher, body volume / 100 (§3.4)"
+      mode: pusher
+      body_volume_factor: 0.01
+      h: {start: 0.2, stop: 3.0, points: 15}
+      theta_over_pi: {start: 0.0, stop: 1.0, points: 11}
+      starts: [[0.2, 2.9], [0.3, 2.9], [0.4, 2.9], [0.5, 2.9], [0.6, 2.9], [0.7, 2.9], [0.8, 2.9],
+               [0.4, 1.0], [0.6, 1.0]]
+
 video:
   seed: 2019
   population: 126

@@ -12,6 +12,48 @@ free_swimming:
   beats: 1
   steps_per_beat: 8
 
+phase_planes:
+  n_phases: 4
+  contact_gap: 0.001
+  trajectory_duration: 20.0
+  trajectory_step: 0.1
+  planes:
+    puller:
+      title: "Puller (Fig. 6a)"
+      mode: puller
+      body_volume_factor: 1.0
+      h: {start: 0.6, stop: 2.0, points: 3}
+      theta_over_pi: {start: 0.3, stop: 0.7, points: 3}
+      starts: [[0.4, 1.9], [0.6, 1.9]]
+    puller_zoom:
+      title: "Puller near the wall (Fig. 6b)"
+      mode: puller
+      body_volume_factor: 1.0
+      h: {start: 0.6, stop: 1.2, points: 3}
+      theta_over_pi: {start: 0.4, stop: 0.6, points: 3}
+      starts: [[0.45, 1.1]]
+    pusher:
+      title: "Pusher (Fig. 7)"
+      mode: pusher
+      body_volume_factor: 1.0
+      h: {start: 0.6, stop: 2.0, points: 3}
+      theta_over_pi: {start: 0.3, stop: 0.7, points: 3}
+      starts: [[0.4, 1.9], [0.6, 1.9]]
+    reduced_puller:
+      title: "Puller, body volume / 100 (§3.4)"
+      mode: puller
+      body_volume_factor: 0.01
+      h: {start: 0.6, stop: 2.0, points: 3}
+      theta_over_pi: {start: 0.3, stop: 0.7, points: 3}
+      starts: [[0.4, 1.9]]
+    reduced_pusher:
+      title: "Pusher, body volume / 100 (§3.4)"
+      mode: pusher
+      body_volume_factor: 0.01
+      h: {start: 0.6, stop: 2.0, points: 3}
+      theta_over_pi: {start: 0.3, stop: 0.7, points: 3}
+      starts: [[0.4, 1.9]]
+
 video:
   population: 6
   degraded_population: 3

@@ -324,6 +324,23 @@ def test_planar_tube_is_symmetric_about_its_plane():
         assert np.max(distance) < 1e-13
 
 
+def face_set(mesh, decimals=12):
+    """The faces of a mesh as a set of unordered corner triples (rounded coordinates)."""
+    corners = np.round(mesh.vertices[mesh.faces], decimals) + 0.0  # + 0.0 turns −0.0 into 0.0
+    return {tuple(sorted(map(tuple, face))) for face in corners}
+
+
+@pytest.mark.parametrize("mirror", [[1.0, 1.0, -1.0], [1.0, -1.0, 1.0]], ids=["own plane", "in-plane normal"])
+def test_planar_tube_triangulation_is_mirror_symmetric(mirror):
+    # staggered rings with even P: the tube about the mirrored centreline is the mirrored
+    # tube, faces included (mirroring x2 is the beat half a period on, DESIGN.md §2)
+    centreline = flagellum_centreline()
+    mirrored_tube = capped_tube(centreline * mirror, FLAGELLUM_RADIUS)
+    tube = capped_tube(centreline, FLAGELLUM_RADIUS)
+    image = TriangleMesh(tube.vertices * mirror, tube.faces[:, ::-1])
+    assert face_set(mirrored_tube) == face_set(image)
+
+
 def test_tube_frame_does_not_twist_about_a_helix():
     # helix of radius R and pitch R per radian: curvature = torsion = 1/(2R)
     helix_radius, turns = 0.25, 1.5
@@ -331,9 +348,10 @@ def test_tube_frame_does_not_twist_about_a_helix():
     centreline = np.stack([helix_radius * np.cos(u), helix_radius * np.sin(u), helix_radius * u], axis=1)
     n_bands, points_per_band = 101, 8
     mesh = capped_tube(centreline, 0.05, n_bands=n_bands, points_per_band=points_per_band, cap_rings=0)
-    bands = ring_slices(n_bands, points_per_band, 0)
+    # rings of the same stagger: every other one
+    bands = ring_slices(n_bands, points_per_band, 0)[::2]
     centres = np.array([mesh.vertices[band].mean(axis=0) for band in bands])
-    # ring vertex 0 is at angle 0 (normal N), vertex P/4 at angle π/2 (binormal T × N)
+    # in an even ring vertex 0 is at angle 0 (normal N), vertex P/4 at angle π/2 (binormal T × N)
     normal = np.array([mesh.vertices[band][0] for band in bands]) - centres
     binormal = np.array([mesh.vertices[band][points_per_band // 4] for band in bands]) - centres
     spacing = np.linalg.norm(np.diff(centres, axis=0), axis=1).mean()
@@ -486,13 +504,12 @@ def test_curved_tube_midpoints_sit_at_radius_and_half_band_arclength():
     foot = spline(nearest_parameters(spline, points))
     assert np.max(np.abs(np.linalg.norm(points - foot, axis=1) - FLAGELLUM_RADIUS)) < 1e-9
 
-    # the edge A_{p+1} B_{p+1} of each quad joins the two bands at one angle, so these
-    # midpoints form, per band pair, a regular polygon about the half band; it is edge
-    # 12 of the face (A_p, A_{p+1}, B_{p+1}), or edge 01 of (A_{p+1}, B_{p+1}, B_p) in
-    # the mirrored half p ≥ P/2
-    quads = cylinder.reshape(n_bands - 1, points_per_band, 2, 3, 3)
-    mirrored = np.arange(points_per_band) >= points_per_band // 2
-    halfway = np.where(mirrored[None, :, None], quads[:, :, 1, 0], quads[:, :, 0, 1])
+    # each strip between rings lists the P faces with an edge on the nearer ring
+    # (A_p, A_{p+1}, B) or (A_p, B_{p+1}, B_p), then the P others; edge 20 of the first
+    # kind, B_p → A_p, joins the rings at the angle halfway between those two vertices,
+    # so these midpoints form, per ring pair, a regular polygon about the half band
+    strips = cylinder.reshape(n_bands - 1, 2, points_per_band, 3, 3)
+    halfway = strips[:, 0, :, 2]
     centres = halfway.mean(axis=1)
     t_centres = nearest_parameters(spline, centres)
     assert np.max(np.linalg.norm(spline(t_centres) - centres, axis=1)) < 1e-12
@@ -575,16 +592,3 @@ TIGHT_ARC = [[0.1 * np.cos(u), 0.1 * np.sin(u), 0.0] for u in np.linspace(0, 1.5
 def test_invalid_input_raises(build, message):
     with pytest.raises(ValueError, match=message):
         build()
-
-
-def test_planar_tube_triangulation_is_mirror_symmetric():
-    """Reflecting the mesh of a planar centreline in its plane maps faces onto faces
-    (orientation reversed), so a planar beat drives an exactly planar motion."""
-    mesh = capped_tube(flagellum_centreline(), FLAGELLUM_RADIUS)
-    reflected = mesh.vertices * [1.0, 1.0, -1.0]
-    index = {tuple(np.round(v, 12)): i for i, v in enumerate(mesh.vertices)}
-    image = np.array([index[tuple(np.round(v, 12))] for v in reflected])
-    faces = {tuple(np.roll(f, -np.argmin(f))) for f in mesh.faces}
-    for f in mesh.faces:
-        mirrored = image[f][::-1]
-        assert tuple(np.roll(mirrored, -np.argmin(mirrored))) in faces

@@ -38,16 +38,16 @@ def test_default_cell_has_the_papers_mesh():
 @pytest.mark.parametrize("mode", ["puller", "pusher"])
 @pytest.mark.parametrize("t", [0.0, 0.0371, 0.21])
 def test_flagellar_vertex_velocities_match_the_analytic_derivative(mode, t):
-    """Band vertex p at arclength s sits at X(s) + r (cos θ_p (T × x̂3) − sin θ_p x̂3), so it
-    moves with dX/dt + r cos θ_p (dT/dt × x̂3)."""
+    """Vertex p of ring i at arclength s sits at X(s) + r (cos θ_p (T × x̂3) − sin θ_p x̂3),
+    θ_p = 2π (p + ½ (i mod 2)) / P (staggered rings), so it moves with dX/dt + r cos θ_p (dT/dt × x̂3)."""
     cell = VirtualPromastigote(beat=Beat(mode=mode))
     m = cell.morphology
     P, bands, caps, r = m.flagellum_points_per_band, m.flagellum_bands, m.flagellum_cap_rings, m.flagellum_diameter / 2
     velocity = cell.surface_velocity(t)[cell.n_body_vertices:]
     arclengths = np.linspace(m.flagellum_base_gap + r, m.flagellum_length - r, bands)
-    theta = 2 * np.pi * np.arange(P) / P
     worst = 0.0
     for b, s in enumerate(arclengths):
+        theta = 2 * np.pi * (np.arange(P) + 0.5 * ((caps + b) % 2)) / P
         centre_velocity, tangent_rate = analytic_material_velocity(cell.beat, s, t)
         expected = centre_velocity + r * np.cos(theta)[:, None] * np.cross(tangent_rate, [0.0, 0.0, 1.0])
         ring = velocity[1 + P * (caps + b): 1 + P * (caps + b + 1)]

@@ -48,3 +48,17 @@ def tracked(condition):
 
 def truths(condition):
     return [f"results/videos/{condition}/{cell}_truth.parquet" for cell in population(condition)]
+
+
+# The phase planes (phase_plane.smk): one chunk job per angle of each plane's grid.
+PHASE_PLANES = config["phase_planes"]["planes"]
+PLANE_PATTERN = "|".join(PHASE_PLANES)
+
+
+def phase_plane_chunks(wildcards):
+    points = PHASE_PLANES[wildcards.plane]["theta_over_pi"]["points"]
+    return [f"results/phase_planes/{wildcards.plane}/theta_{k:03d}.parquet" for k in range(points)]
+
+
+def phase_plane_figures():
+    return [f"results/figures/phase_plane_{plane}.pdf" for plane in PHASE_PLANES]

@@ -6,7 +6,7 @@ description: >
   of L = 10 µm. Unknown keys are errors.
 type: object
 additionalProperties: false
-required: [swimmer, beat, free_swimming, video, videos, validation, figures]
+required: [swimmer, beat, free_swimming, drag_difference, phase_planes, video, videos, validation, figures]
 properties:
   swimmer:
     description: Geometry and surface mesh of the virtual promastigote (cell frame, DESIGN.md §2).
@@ -115,6 +115,108 @@ properties:
         type: integer
         minimum: 1
         default: 20
+  drag_difference:
+    description: >
+      Table 1 of Walker et al. (2019), results/tables/drag_difference.{csv,tex}: the percentage
+      by which the axial drag on the wall-facing half of the translating cell (flagellum straight)
+      exceeds that on the bulk-facing half (DESIGN.md §2).
+    type: object
+    additionalProperties: false
+    required: [h, theta_over_pi, body_lengths, body_length_theta_over_pi]
+    properties:
+      h:
+        description: Heights h of the flagellar base above the wall, the table's rows.
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        default: [0.6, 0.8, 1.0, 1.2]
+      theta_over_pi:
+        description: Angles θ/π of the first part of the table (0 and 1 excluded, where no half faces the wall).
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        minItems: 1
+        default: [0.2, 0.3, 0.4, 0.5]
+      body_lengths:
+        description: Body lengths of the second part of the table, at the swimmer's aspect ratio.
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        default: [0.11, 0.44, 0.77, 1.1]
+      body_length_theta_over_pi:
+        description: The angle θ/π of the second part of the table.
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.4
+  phase_planes:
+    description: >
+      Beat-averaged phase planes ḣ = F(h, θ), θ̇ = G(h, θ) (Walker et al. 2019, §2.6, Figs. 6–7),
+      each computed on its grid in chunk jobs of one θ each, with nullclines, fixed points and
+      sample trajectories on the interpolated field: results/figures/phase_plane_<name>.pdf and
+      results/tables/phase_planes.csv.
+    type: object
+    additionalProperties: false
+    required: [n_phases, contact_gap, trajectory_duration, trajectory_step, planes]
+    properties:
+      n_phases:
+        description: >
+          Equally spaced beat phases averaged per configuration (even); every other phase gives
+          the n/2-point average whose difference from the n-point one is the reported averaging error.
+        type: integer
+        minimum: 2
+        multipleOf: 2
+        default: 16
+      contact_gap:
+        description: A configuration whose gap to the wall falls below this at any phase is masked (10 µm units).
+        type: number
+        minimum: 0
+        default: 0.001
+      trajectory_duration:
+        description: Longest time of a sample trajectory on the interpolated field (units of 0.1 s).
+        type: number
+        exclusiveMinimum: 0
+        default: 60.0
+      trajectory_step:
+        description: Runge–Kutta step of the sample trajectories (units of 0.1 s).
+        type: number
+        exclusiveMinimum: 0
+        default: 0.05
+      planes:
+        description: The phase planes by name; each gives results/figures/phase_plane_<name>.pdf.
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9]+(_[A-Za-z0-9]+)*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [mode, body_volume_factor, h, theta_over_pi, starts, title]
+          properties:
+            title: {type: string, description: Title of the figure.}
+            mode:
+              description: Beat of this plane's swimmer (the beat section's other parameters are kept).
+              enum: [puller, pusher]
+            body_volume_factor:
+              description: Body volume relative to the swimmer section's, at fixed aspect ratio (0.01 is §3.4's reduced body).
+              type: number
+              exclusiveMinimum: 0
+            h:
+              description: Grid of heights h, evenly spaced.
+              $ref: "#/$defs/grid"
+            theta_over_pi:
+              description: Grid of angles θ/π within [0, 1] (the mirror symmetry gives the rest), evenly spaced; one chunk job per angle.
+              allOf:
+                - $ref: "#/$defs/grid"
+                - properties:
+                    start: {minimum: 0, maximum: 1}
+                    stop: {minimum: 0, maximum: 1}
+            starts:
+              description: Starting points [θ/π, h] of the sample trajectories.
+              type: array
+              items:
+                type: array
+                items: {type: number}
+                minItems: 2
+                maxItems: 2
   video:
     description: >
       Synthetic microscopy with ground truth (Walker et al. 2019, §2.1–2.2, §3.1): the cell
@@ -215,3 +317,12 @@ properties:
         minimum: 50
         maximum: 1200
         default: 300
+$defs:
+  grid:
+    type: object
+    additionalProperties: false
+    required: [start, stop, points]
+    properties:
+      start: {type: number, description: First value.}
+      stop: {type: number, description: Last value (≥ start).}
+      points: {type: integer, minimum: 2, description: Number of evenly spaced values.}

@@ -112,76 +112,63 @@ def _rotation_minimising_normals(positions, tangents, first_normal):
 
 def _ring_faces(n_rings, points_per_band):
     """Faces of rings 0..n_rings−1 (vertex 1 + i·P + p) between a start pole 0 and an end
-    pole, and the points of the doubled grid that are their edge midpoints.
+    pole, and the points of the refined grid that are their edge midpoints.
+
+    The rings are staggered: ring i holds its P vertices at the angles
+    2π (p + o_i) / P with o_i = ½ (i mod 2), so each vertex of one ring lies halfway in
+    angle between two vertices of the next. Between two rings every triangle is an edge
+    of one ring and the vertex of the other that faces it; the triangulation is then
+    fixed by the vertices, with no choice of quad diagonal. For even P the vertex angles
+    of every ring are unchanged by α → −α and by α → π − α, so a tube about a planar
+    centreline is symmetric about that plane, and the tube about the centreline's
+    mirror image in any plane that contains the tangent's normal is the mirror image of
+    the tube: a planar beat moves in its plane, and a beat whose half-period shape is
+    the mirror image of the shape gives exactly mirror-symmetric motion.
 
     Rings are ordered from the start to the end of the tube and run counter-clockwise
-    about the local tangent, so (A_p, A_{p+1}, B_{p+1}), (A_p, B_{p+1}, B_p), with A the
-    ring nearer the start, point outward. For even P the quads of the second half,
-    p ≥ P/2, take the other diagonal, (A_p, A_{p+1}, B_p), (A_{p+1}, B_{p+1}, B_p): the
-    triangulation is then mirror-symmetric under θ → −θ (vertex p ↔ P − p), so a
-    planar centreline gives a mesh symmetric about its plane, and a planar beat a
-    planar motion, not just to discretisation accuracy.
+    about the local tangent; a face (A_p, A_{p+1}, B) with A the ring nearer the start,
+    or (A, B_{p+1}, B_p), points outward.
 
-    The doubled grid has rings R = 0..2 n_rings and 2P angles K π / P: ring i is R = 2i + 1,
-    R = 2i + 2 lies halfway between rings i and i + 1, R = 0 and R = 2 n_rings halfway
-    to the poles; vertex p is K = 2p. An edge's midpoint is the grid point halfway in
-    both ring position and angle between its ends (at the other end's angle for an
-    edge from a pole).
+    The refined grid has rings R = 0..2 n_rings and 4P angles K π / (2P): ring i is
+    R = 2i + 1, R = 2i + 2 lies halfway between rings i and i + 1, R = 0 and
+    R = 2 n_rings halfway to the poles; vertex p of ring i is K = 4p + 4 o_i. An
+    edge's midpoint is the grid point halfway in both ring position and angle between
+    its ends (at the other end's angle for an edge from a pole).
 
     Returns
     -------
     faces : ndarray of int, shape (m, 3)
     midpoint_nodes : ndarray of int, shape (m, 3)
-        For the edges 01, 12, 20 of each face the flat grid index 2P·R + K.
+        For the edges 01, 12, 20 of each face the flat grid index 4P·R + K.
     """
-    p = np.arange(points_per_band)
-    q = (p + 1) % points_per_band
-    ring = np.arange(n_rings - 1)[:, None]
-    ring_start = 1 + points_per_band * ring
-    a, a_next = ring_start + p, ring_start + q
-    b, b_next = a + points_per_band, a_next + points_per_band
-    mirrored = (points_per_band % 2 == 0) & (p >= points_per_band // 2)
-    strips = np.where(
-        mirrored[None, :, None, None],
-        np.stack([np.stack([a, a_next, b], -1), np.stack([a_next, b_next, b], -1)], axis=2),
-        np.stack([np.stack([a, a_next, b_next], -1), np.stack([a, b_next, b], -1)], axis=2),
-    )
-    end_pole = 1 + points_per_band * n_rings
-    last = end_pole - points_per_band
-    start_fan = np.stack([np.zeros_like(p), 1 + q, 1 + p], -1)
-    end_fan = np.stack([last + p, last + q, np.full_like(p, end_pole)], -1)
-    faces = np.concatenate([start_fan, strips.reshape(-1, 3), end_fan])
+    P = points_per_band
+    p = np.arange(P)
+    q = (p + 1) % P
+    faces = [np.stack([np.zeros_like(p), 1 + q, 1 + p], -1)]
+    for i in range(n_rings - 1):
+        a, b = 1 + P * i + p, 1 + P * (i + 1) + p
+        a_next, b_next = 1 + P * i + q, 1 + P * (i + 1) + q
+        if i % 2 == 0:  # B_p lies between A_p and A_{p+1}
+            faces += [np.stack([a, a_next, b], -1), np.stack([a_next, b_next, b], -1)]
+        else:  # A_p lies between B_p and B_{p+1}
+            faces += [np.stack([a, b_next, b], -1), np.stack([a, a_next, b_next], -1)]
+    end_pole = 1 + P * n_rings
+    last = end_pole - P
+    faces.append(np.stack([last + p, last + q, np.full_like(p, end_pole)], -1))
+    faces = np.concatenate(faces)
 
-    def node(grid_ring, grid_angle):
-        return 2 * points_per_band * grid_ring + grid_angle
-
-    # grid angles of vertex p, of vertex p + 1 and halfway between them (2P − 1 for the
-    # edge P − 1 → 0, which wraps around through 2π)
-    at_p, at_q, between = 2 * p, 2 * q, 2 * p + 1
-    on_ring, halfway = 2 * ring + 1, 2 * ring + 2
-    strip_nodes = np.where(
-        mirrored[None, :, None, None],
-        np.stack(
-            [
-                np.stack([node(on_ring, between), node(halfway, between), node(halfway, at_p)], -1),
-                np.stack([node(halfway, at_q), node(on_ring + 2, between), node(halfway, between)], -1),
-            ],
-            axis=2,
-        ),
-        np.stack(
-            [
-                np.stack([node(on_ring, between), node(halfway, at_q), node(halfway, between)], -1),
-                np.stack([node(halfway, between), node(on_ring + 2, between), node(halfway, at_p)], -1),
-            ],
-            axis=2,
-        ),
-    )
-    last_grid_ring = 2 * n_rings
-    start_nodes = np.stack([node(0, at_q), node(1, between), node(0, at_p)], -1)
-    end_nodes = np.stack(
-        [node(last_grid_ring - 1, between), node(last_grid_ring, at_q), node(last_grid_ring, at_p)], -1
-    )
-    return faces, np.concatenate([start_nodes, strip_nodes.reshape(-1, 3), end_nodes])
+    # grid position (R, K) of every vertex; the poles take the other end's angle
+    ring = np.repeat(np.arange(n_rings), P)
+    grid_ring = np.concatenate([[-1], 2 * ring + 1, [2 * n_rings + 1]])
+    grid_angle = np.concatenate([[-1], 4 * np.tile(p, n_rings) + 2 * (ring % 2), [-1]])
+    start, stop = faces, np.roll(faces, -1, axis=1)
+    k_start, k_stop = grid_angle[start], grid_angle[stop]
+    k_start = np.where(k_start < 0, k_stop, k_start)
+    k_stop = np.where(k_stop < 0, k_start, k_stop)
+    turn = (k_stop - k_start + 2 * P) % (4 * P) - 2 * P  # the shorter way round, |turn| ≤ 2
+    midpoint_angle = (k_start + turn // 2) % (4 * P)
+    midpoint_ring = (grid_ring[start] + grid_ring[stop]) // 2
+    return faces, 4 * P * midpoint_ring + midpoint_angle
 
 
 def _rings(centres, tangents, normals, radius, cap_rings, points_per_band):
@@ -189,7 +176,8 @@ def _rings(centres, tangents, normals, radius, cap_rings, points_per_band):
     and c cap rings per cap.
 
     Ring k with centre C_k, radius ρ_k, unit tangent T_k and normal N_k holds the points
-    C_k + ρ_k (cos θ_p N_k + sin θ_p T_k × N_k), θ_p = 2π p / P. Cap rings at polar angle
+    C_k + ρ_k (cos θ_p N_k + sin θ_p T_k × N_k), θ_p = 2π p / P (every ring at every angle:
+    the staggered vertices are picked from it). Cap rings at polar angle
     φ from the pole take the frame of their end band (centre X, tangent T) and have
     C_k = X ∓ r cos φ T, ρ_k = r sin φ: they lie on the hemisphere of radius r about X.
     """
@@ -231,7 +219,8 @@ def capped_tube(centreline, radius, *, n_bands=25, points_per_band=6, cap_rings=
         Circular bands, ≥ 2, at equal arclength spacing over [r, L − r] (both ends
         included; the end bands are the caps' equators).
     points_per_band : int
-        Vertices P ≥ 3 per band (and per cap ring), equally spaced in angle.
+        Vertices P ≥ 3 per band (and per cap ring), equally spaced in angle, every
+        other ring turned by half their spacing (staggered).
     cap_rings : int
         Latitude rings c ≥ 0 per cap between equator and pole, at polar angles
         φ_i = i π / (2 (c + 1)), i = 1..c, from the pole.
@@ -247,18 +236,18 @@ def capped_tube(centreline, radius, *, n_bands=25, points_per_band=6, cap_rings=
 
     Notes
     -----
-    A ring of radius ρ about centre C with unit tangent T holds the points
-    C + ρ (cos θ_p N + sin θ_p T × N), θ_p = 2π p / P, N the rotation-minimising
+    Ring i of radius ρ about centre C with unit tangent T holds the points
+    C + ρ (cos θ_p N + sin θ_p T × N), θ_p = 2π (p + ½ (i mod 2)) / P, N the rotation-minimising
     normal (double reflection, Wang et al. 2008) started from ``T × x̂3`` (or
     ``T × x̂1`` if T is within 30° of x̂3) at s = r. Cap rings use the frame of
     their end band, so each cap is an exact (inscribed) hemisphere.
 
-    The edge midpoints are the points of the same construction at twice the
-    resolution in every parameter (2 n_bands − 1 bands, 2c + 1 cap rings, 2P points
-    per ring): halfway in angle along a ring, θ_p + π/P; between consecutive rings
-    halfway in arclength s on the cylinder, in polar angle φ on a cap (a pole at
-    φ = 0, an end band at φ = π/2), and in angle. The doubled construction contains
-    the vertices themselves, which are taken from it.
+    The edge midpoints are points of the same construction at twice the resolution
+    in arclength and polar angle (2 n_bands − 1 bands, 2c + 1 cap rings) and four
+    times in angle (4P points per ring): halfway in angle along a ring, θ_p + π/P;
+    between consecutive rings halfway in arclength s on the cylinder, in polar angle φ
+    on a cap (a pole at φ = 0, an end band at φ = π/2), and in angle. The refined
+    construction contains the vertices themselves, which are taken from it.
     """
     points = np.asarray(centreline, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3 or len(points) < 2:
@@ -291,12 +280,16 @@ def capped_tube(centreline, radius, *, n_bands=25, points_per_band=6, cap_rings=
         normals[::half_substeps],
         radius,
         2 * cap_rings + 1,
-        2 * points_per_band,
+        4 * points_per_band,
     )
-    # the doubled grid's odd rings (the original ones) at even angles are the vertices
+    # the refined grid's odd rings (the original ones) at every fourth angle, every other
+    # ring turned by half a vertex spacing, are the vertices
+    rings = grid[1::2]
+    stagger = 2 * (np.arange(len(rings)) % 2)
+    ring_vertices = np.stack([ring[k::4] for ring, k in zip(rings, stagger)])
     vertices = np.concatenate([
         [positions[0] - radius * tangents[0]],
-        grid[1::2, ::2].reshape(-1, 3),
+        ring_vertices.reshape(-1, 3),
         [positions[-1] + radius * tangents[-1]],
     ])
     faces, midpoint_nodes = _ring_faces(n_bands + 2 * cap_rings, points_per_band)

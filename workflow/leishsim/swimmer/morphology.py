@@ -47,6 +47,12 @@ class Morphology:
     def as_dict(self):
         return asdict(self)
 
+    def with_body_scaled(self, factor):
+        """The same cell with the body's length and diameter multiplied by ``factor``
+        (aspect ratio kept; its volume changes by factor³)."""
+        return Morphology(**{**self.as_dict(), "body_length": self.body_length * factor,
+                             "body_diameter": self.body_diameter * factor})
+
     def body_mesh(self):
         """Surface mesh of the body in the cell frame (20·4^body_subdivisions triangles)."""
         a = self.body_length / 2

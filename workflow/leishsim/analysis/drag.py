@@ -1,0 +1,202 @@
+"""Drag difference between the wall-facing and bulk-facing halves of a translating cell (Table 1).
+
+Walker et al. (2019), §3.2 and Table 1; convention in DESIGN.md §2. The cell, with its
+flagellum straight, is held in the phase-plane configuration (h, θ) of
+:mod:`leishsim.swimmer.frames` and translated rigidly at unit speed along its x1 axis,
+without rotation. Its surface is split by the plane through x0 spanned by x1 and the
+beat-plane normal x3, i.e. by the sign of (y − x0)·m with m = ±x2 the plane's normal
+pointing away from the wall. With q the force per area on the fluid (for rigid
+motion the single-layer density is the physical traction), the axial drag of a half is
+
+    D_half = ∫_half q·x1 dS,
+
+and the drag difference is 100 (D_wall − D_bulk) / D_bulk percent.
+
+The single-layer density is fixed only up to multiples of the normal n on each closed
+part (see :mod:`leishsim.stokes.solve`). Each half of a part closes with a flat
+section in the cutting plane, whose normal is ±m ⟂ x1, so ∫_half n·x1 dS = 0 and D_half
+does not depend on that choice.
+"""
+
+import numpy as np
+import pandas as pd
+from numba import njit
+
+from leishsim.geometry import merge
+from leishsim.stokes.assembly import element_geometry, element_point
+from leishsim.stokes.quadrature import triangle_rule
+from leishsim.stokes.solve import SingleLayer, solve_dense
+from leishsim.swimmer import Morphology
+from leishsim.swimmer.frames import planar_configuration
+
+#: Subdivision depth of the elements that the cutting plane crosses: the part of a
+#: crossed leaf assigned to the wrong side shrinks by half per level.
+CUT_DEPTH = 10
+_TESTS = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0],
+                   [0.5, 0.5, 0.0], [0.0, 0.5, 0.5], [0.5, 0.0, 0.5], [1 / 3, 1 / 3, 1 / 3]])
+
+
+@njit(cache=True, fastmath=False)
+def _signed_distance(g, xi, eta, point, normal):
+    x0, x1, x2, jac = element_point(g, xi, eta)
+    return (x0 - point[0]) * normal[0] + (x1 - point[1]) * normal[1] + (x2 - point[2]) * normal[2], jac
+
+
+@njit(cache=True, fastmath=False)
+def _negative_side_integral(geometry, faces, density, point, normal, bary, weights, tests, max_depth):
+    """∫ q dS over the part of the surface with (y − point)·normal < 0, shape (3,).
+
+    q is linear on each element from its vertex values ``density`` (n, 3). Elements
+    (and sub-elements) with test points on both sides are split into four, to
+    ``max_depth`` levels; at the deepest level the side is decided per Gauss point.
+    """
+    total = np.zeros(3)
+    stack = np.empty((1 + 3 * max_depth, 3, 2))
+    levels = np.empty(1 + 3 * max_depth, dtype=np.int64)
+    for e in range(faces.shape[0]):
+        g = geometry[e]
+        stack[0] = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+        levels[0] = 0
+        top = 1
+        while top > 0:
+            top -= 1
+            p = stack[top].copy()
+            level = levels[top]
+            negative = positive = 0
+            for t in range(tests.shape[0]):
+                xi = tests[t, 0] * p[0, 0] + tests[t, 1] * p[1, 0] + tests[t, 2] * p[2, 0]
+                eta = tests[t, 0] * p[0, 1] + tests[t, 1] * p[1, 1] + tests[t, 2] * p[2, 1]
+                s, _ = _signed_distance(g, xi, eta, point, normal)
+                if s < 0.0:
+                    negative += 1
+                else:
+                    positive += 1
+            if negative == 0:
+                continue
+            if positive > 0 and level < max_depth:
+                m01 = 0.5 * (p[0] + p[1])
+                m12 = 0.5 * (p[1] + p[2])
+                m20 = 0.5 * (p[2] + p[0])
+                for child in ((p[0], m01, m20), (m01, p[1], m12), (m20, m12, p[2]), (m01, m12, m20)):
+                    for k in range(3):
+                        stack[top, k] = child[k]
+                    levels[top] = level + 1
+                    top += 1
+                continue
+            det = abs((p[1, 0] - p[0, 0]) * (p[2, 1] - p[0, 1]) - (p[2, 0] - p[0, 0]) * (p[1, 1] - p[0, 1]))
+            for q in range(weights.shape[0]):
+                xi = bary[q, 0] * p[0, 0] + bary[q, 1] * p[1, 0] + bary[q, 2] * p[2, 0]
+                eta = bary[q, 0] * p[0, 1] + bary[q, 1] * p[1, 1] + bary[q, 2] * p[2, 1]
+                s, jac = _signed_distance(g, xi, eta, point, normal)
+                if positive > 0 and s >= 0.0:
+                    continue
+                w = 0.5 * det * weights[q] * jac
+                l0 = 1.0 - xi - eta
+                for i in range(3):
+                    total[i] += w * (l0 * density[faces[e, 0], i] + xi * density[faces[e, 1], i]
+                                     + eta * density[faces[e, 2], i])
+    return total
+
+
+def side_integral(mesh, density, point, normal):
+    """∫ q dS over the part of ``mesh`` on the side (y − point)·normal < 0, shape (3,).
+
+    ``density`` (n, 3): vertex values of q, linear on each curved element.
+    """
+    bary, weights = triangle_rule(5)
+    return _negative_side_integral(element_geometry(mesh), np.ascontiguousarray(mesh.faces, dtype=np.int64),
+                                   np.ascontiguousarray(density, dtype=float),
+                                   np.asarray(point, dtype=float), np.asarray(normal, dtype=float),
+                                   bary, weights, _TESTS, CUT_DEPTH)
+
+
+def straight_cell(h, theta, morphology):
+    """Body and straight flagellum of ``morphology`` in the configuration (h, θ), lab frame."""
+    x0, orientation = planar_configuration(h, theta)
+    cell = merge(morphology.body_mesh(), morphology.flagellum_mesh())
+    return cell.transformed(orientation, x0)
+
+
+def half_drags(h, theta, *, morphology=None, quadrature=None):
+    """Axial drags (D_wall, D_bulk) of the two halves of the translating straight cell.
+
+    Unit speed along x1, µ = 1, lengths in units of 10 µm. Raises ValueError if the
+    cell reaches the wall or if θ is 0 or π (the cutting plane is then normal to the
+    wall and neither half faces it).
+    """
+    morphology = Morphology() if morphology is None else morphology
+    x0, orientation = planar_configuration(h, theta)
+    axis, lateral = orientation[:, 0], orientation[:, 1]
+    if abs(lateral[0]) < 1e-12:
+        raise ValueError(f"θ = {theta:g}: the cutting plane contains the wall normal, so no half faces the wall")
+    away = lateral if lateral[0] > 0 else -lateral
+    mesh = straight_cell(h, theta, morphology)
+    layer = SingleLayer.assemble(mesh, wall=True, quadrature=quadrature)
+    density = solve_dense(layer.matrix, np.tile(axis, len(layer.nodes))).reshape(-1, 3)
+    wall_side = side_integral(mesh, density, x0, away) @ axis
+    bulk_side = side_integral(mesh, density, x0, -away) @ axis
+    return wall_side, bulk_side
+
+
+def drag_difference(h, theta, *, body_length=1.1, morphology=None, quadrature=None):
+    """100 (D_wall − D_bulk) / D_bulk, percent, at separation h and angle θ (radians).
+
+    ``body_length`` scales the body at fixed aspect ratio; ``morphology`` gives the other
+    dimensions and the mesh resolution (default: the paper's cell). See the module
+    docstring for the definition; raises ValueError for a configuration through the wall.
+    """
+    morphology = Morphology() if morphology is None else morphology
+    scaled = morphology.with_body_scaled(body_length / morphology.body_length)
+    wall_side, bulk_side = half_drags(h, theta, morphology=scaled, quadrature=quadrature)
+    return 100.0 * (wall_side - bulk_side) / bulk_side
+
+
+TABLE_COLUMNS = ("part", "h", "theta_over_pi", "body_length", "min_gap", "drag_difference")
+
+
+def drag_difference_table(settings, *, morphology=None, quadrature=None):
+    """Table 1: the drag difference over the grid of the ``drag_difference`` config section.
+
+    ``settings``: dict with ``h``, ``theta_over_pi``, ``body_lengths`` and
+    ``body_length_theta_over_pi``. Part "angle" varies θ at the morphology's body length,
+    part "body length" varies the body at θ = ``body_length_theta_over_pi`` π. A
+    configuration whose straight cell reaches the wall (``min_gap`` ≤ 0) has a NaN drag
+    difference. Returns a DataFrame with :data:`TABLE_COLUMNS`.
+    """
+    morphology = Morphology() if morphology is None else morphology
+    cases = [("angle", h, t, morphology.body_length) for h in settings["h"] for t in settings["theta_over_pi"]]
+    cases += [("body length", h, settings["body_length_theta_over_pi"], length)
+              for h in settings["h"] for length in settings["body_lengths"]]
+    rows = []
+    for part, h, theta_over_pi, length in cases:
+        scaled = morphology.with_body_scaled(length / morphology.body_length)
+        mesh = straight_cell(h, np.pi * theta_over_pi, scaled)
+        gap = min(mesh.vertices[:, 0].min(), mesh.edge_midpoints[:, :, 0].min())
+        value = np.nan
+        if gap > 0:
+            value = drag_difference(h, np.pi * theta_over_pi, body_length=length, morphology=morphology,
+                                    quadrature=quadrature)
+        rows.append((part, float(h), float(theta_over_pi), float(length), float(gap), value))
+    return pd.DataFrame(rows, columns=list(TABLE_COLUMNS))
+
+
+def drag_table_latex(table):
+    """Table 1 as a LaTeX tabular: rows h; columns θ/π, then body length; "·" where the cell
+    reaches the wall. Values in percent to one decimal."""
+    angles = table[table["part"] == "angle"].pivot(index="h", columns="theta_over_pi", values="drag_difference")
+    lengths = table[table["part"] == "body length"].pivot(index="h", columns="body_length",
+                                                          values="drag_difference")
+
+    def cell(value):
+        return r"$\cdot$" if np.isnan(value) else f"{value:.1f}"
+
+    lines = [r"\begin{tabular}{c|" + "c" * angles.shape[1] + "|" + "c" * lengths.shape[1] + "}",
+             rf" & \multicolumn{{{angles.shape[1]}}}{{c|}}{{$\theta/\pi$}}"
+             rf" & \multicolumn{{{lengths.shape[1]}}}{{c}}{{body length}} \\",
+             "$h$ & " + " & ".join(f"{v:g}" for v in angles.columns) + " & "
+             + " & ".join(f"{v:g}" for v in lengths.columns) + r" \\", r"\hline"]
+    for h in angles.index:
+        lines.append(f"{h:g} & " + " & ".join(cell(v) for v in angles.loc[h]) + " & "
+                     + " & ".join(cell(v) for v in lengths.loc[h]) + r" \\")
+    lines.append(r"\end{tabular}")
+    return "\n".join(lines) + "\n"

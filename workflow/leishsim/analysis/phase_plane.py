@@ -1,0 +1,111 @@
+"""Beat-averaged phase planes ḣ = F(h, θ), θ̇ = G(h, θ) of a swimmer near the wall.
+
+Walker et al. (2019), §2.6 (after Ramia et al. 1993): the configuration (h, θ) of
+:mod:`leishsim.swimmer.frames` is frozen over one beat period T, the force- and
+torque-free instantaneous velocities are computed at n equally spaced phases
+t_k = kT/n, and their planar components are averaged:
+
+    F(h, θ) = (1/n) Σ_k U₁(t_k),   G(h, θ) = −(1/n) Σ_k Ω₃(t_k),
+
+U the velocity of the flagellar base x0 and Ω the angular velocity (lab frame). The
+instantaneous velocities are smooth and periodic in t, so the equally weighted
+average converges faster than any power of 1/n; the difference between the n-point
+and the n/2-point averages (every other phase) bounds the error of the n-point one
+and is reported with it.
+
+Symmetry: the mirror x̂2 → −x̂2 maps the configuration (h, θ) onto (h, −θ) with the
+cell's x2 axis reversed, which is the same cell half a beat later (x2 is odd in
+sin(kξ + φ) − sin φ under φ → φ + π). So F(h, −θ) = F(h, θ) and G(h, −θ) = −G(h, θ),
+and θ ∈ [0, π] covers the plane.
+"""
+
+import numpy as np
+import pandas as pd
+
+from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
+from leishsim.swimmer import VirtualPromastigote
+from leishsim.swimmer.frames import planar_configuration, planar_orientation
+
+COLUMNS = ("h", "theta", "min_gap", "masked", "hdot", "thetadot", "hdot_error", "thetadot_error")
+
+
+def phase_times(swimmer, n_phases):
+    """The n equally spaced times t_k = kT/n of one beat period T, shape (n,)."""
+    if not (isinstance(n_phases, (int, np.integer)) and n_phases >= 2 and n_phases % 2 == 0):
+        raise ValueError(f"n_phases must be an even integer ≥ 2, got {n_phases!r}")
+    return np.arange(n_phases) * (swimmer.period / n_phases)
+
+
+def contact_height(swimmer, theta, *, n_phases, contact_gap=0.0):
+    """Smallest h at which every one of n equally spaced phases keeps a gap ≥ ``contact_gap``.
+
+    The gap of the frozen configuration is h + min over phases and surface points of
+    x̂1·(Q y_cell), so the boundary of the masked region is this h for every θ.
+    """
+    orientation = planar_orientation(theta)
+    lowest = min(minimum_gap(lab_mesh(swimmer, t, np.zeros(3), orientation)) for t in phase_times(swimmer, n_phases))
+    return contact_gap - lowest
+
+
+def phase_velocities(swimmer, h, theta, *, n_phases, quadrature=None):
+    """Instantaneous planar velocities (U₁, −Ω₃) at the n phase times, shape (n, 2).
+
+    Raises ValueError if any phase of the frozen configuration reaches the wall.
+    """
+    x0, orientation = planar_configuration(h, theta)
+    samples = np.empty((n_phases, 2))
+    for k, t in enumerate(phase_times(swimmer, n_phases)):
+        velocity, angular_velocity = instantaneous_velocity(swimmer, t, x0=x0, orientation=orientation,
+                                                            quadrature=quadrature)
+        samples[k] = velocity[0], -angular_velocity[2]
+    return samples
+
+
+def beat_averaged_velocity(swimmer, h, theta, *, n_phases=16, quadrature=None):
+    """(ḣ, θ̇) = (F(h, θ), G(h, θ)): the frozen configuration's velocities averaged over n phases.
+
+    Units: lengths of 10 µm, times of 0.1 s; θ in radians. See the module docstring.
+    """
+    hdot, thetadot = phase_velocities(swimmer, h, theta, n_phases=n_phases, quadrature=quadrature).mean(axis=0)
+    return float(hdot), float(thetadot)
+
+
+def averaging_error(samples):
+    """|n-point average − n/2-point average| of phase samples (n, …), per component."""
+    samples = np.asarray(samples)
+    return np.abs(samples.mean(axis=0) - samples[::2].mean(axis=0))
+
+
+def phase_plane_chunk(swimmer, h_values, theta, *, n_phases, contact_gap, quadrature=None):
+    """F, G and their averaging errors at (h, θ) for every h in ``h_values``, one θ.
+
+    A configuration whose gap to the wall falls below ``contact_gap`` at any of 4n
+    equally spaced phases (h below :func:`contact_height`) is masked (``masked`` True,
+    velocities NaN) and not solved. Returns a DataFrame with :data:`COLUMNS`, one row per h.
+    """
+    lowest = contact_height(swimmer, theta, n_phases=4 * n_phases)
+    rows = []
+    for h in np.asarray(h_values, dtype=float):
+        row = {"h": h, "theta": float(theta), "min_gap": h - lowest, "masked": bool(h - lowest < contact_gap),
+               "hdot": np.nan, "thetadot": np.nan, "hdot_error": np.nan, "thetadot_error": np.nan}
+        if not row["masked"]:
+            samples = phase_velocities(swimmer, h, theta, n_phases=n_phases, quadrature=quadrature)
+            row["hdot"], row["thetadot"] = samples.mean(axis=0)
+            row["hdot_error"], row["thetadot_error"] = averaging_error(samples)
+        rows.append(row)
+    return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def grid_values(grid):
+    """The evenly spaced values of a config grid {start, stop, points}, shape (points,)."""
+    if grid["stop"] < grid["start"]:
+        raise ValueError(f"grid stop {grid['stop']} is below its start {grid['start']}")
+    return np.linspace(grid["start"], grid["stop"], grid["points"])
+
+
+def plane_swimmer(swimmer, beat, plane):
+    """The swimmer of a phase-plane config entry: the ``swimmer`` and ``beat`` sections
+    (dicts) with the plane's ``mode`` and its body volume scaled by ``body_volume_factor``."""
+    cell = VirtualPromastigote.from_config(swimmer, {**beat, "mode": plane["mode"]})
+    factor = plane["body_volume_factor"] ** (1.0 / 3.0)
+    return VirtualPromastigote(cell.morphology.with_body_scaled(factor), cell.beat)

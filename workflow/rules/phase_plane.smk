@@ -1,0 +1,98 @@
+# Beat-averaged phase planes of the puller and the pusher, full-size and reduced body
+# (issue 6: Figs. 6 and 7, §3.4). Each plane's grid is computed one angle per job, so
+# that --cores N or a cluster executor spreads the work; a rule merges the chunks.
+
+
+wildcard_constraints:
+    plane=PLANE_PATTERN,
+    column=r"\d{3}",
+
+
+rule phase_plane_chunk:
+    input:
+        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/phase_plane.py"),
+    output:
+        "results/phase_planes/{plane}/theta_{column}.parquet",
+    params:
+        swimmer=config["swimmer"],
+        beat=config["beat"],
+        plane=lambda wildcards: PHASE_PLANES[wildcards.plane],
+        n_phases=config["phase_planes"]["n_phases"],
+        contact_gap=config["phase_planes"]["contact_gap"],
+    threads: 1
+    log:
+        "results/logs/phase_planes/{plane}/theta_{column}.log",
+    benchmark:
+        "results/benchmarks/phase_planes/{plane}/theta_{column}.tsv"
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/phase_plane_chunk.py"
+
+
+rule phase_plane:
+    input:
+        phase_plane_chunks,
+    output:
+        "results/phase_planes/{plane}.parquet",
+    log:
+        "results/logs/phase_planes/{plane}.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/phase_plane_merge.py"
+
+
+rule phase_portrait:
+    input:
+        field=rules.phase_plane.output[0],
+        sources=package_sources("analysis/phase_portrait.py"),
+    output:
+        trajectories="results/phase_planes/{plane}_trajectories.parquet",
+        fixed_points="results/phase_planes/{plane}_fixed_points.parquet",
+    params:
+        starts=lambda wildcards: PHASE_PLANES[wildcards.plane]["starts"],
+        duration=config["phase_planes"]["trajectory_duration"],
+        step=config["phase_planes"]["trajectory_step"],
+    log:
+        "results/logs/phase_planes/{plane}_portrait.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/phase_portrait.py"
+
+
+rule phase_plane_figure:
+    input:
+        field=rules.phase_plane.output[0],
+        trajectories=rules.phase_portrait.output.trajectories,
+        fixed_points=rules.phase_portrait.output.fixed_points,
+        sources=package_sources("plots/phase_plane.py"),
+    output:
+        "results/figures/phase_plane_{plane}.pdf",
+    params:
+        title=lambda wildcards: PHASE_PLANES[wildcards.plane]["title"],
+    log:
+        "results/logs/phase_planes/{plane}_figure.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/phase_plane_figure.py"
+
+
+rule phase_plane_summary:
+    input:
+        fields=expand(rules.phase_plane.output[0], plane=PHASE_PLANES),
+        trajectories=expand(rules.phase_portrait.output.trajectories, plane=PHASE_PLANES),
+        fixed_points=expand(rules.phase_portrait.output.fixed_points, plane=PHASE_PLANES),
+        sources=package_sources("analysis/phase_portrait.py"),
+    output:
+        "results/tables/phase_planes.csv",
+    params:
+        planes=list(PHASE_PLANES),
+    log:
+        "results/logs/phase_planes/summary.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/phase_plane_summary.py"
