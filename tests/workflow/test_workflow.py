@@ -21,7 +21,10 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/tables/solver_v
             "results/movies/free_swimming.mp4", "results/figures/video_frames.png",
             "results/figures/fourier_spectrum.png", "results/figures/model_beat_vs_data.png",
             "results/tables/beat_parameters.csv", "results/tables/beat_parameters.tex",
-            "results/tables/tracking_accuracy.csv"]
+            "results/tables/tracking_accuracy.csv", "results/tables/drag_difference.csv",
+            "results/tables/drag_difference.tex", "results/tables/phase_planes.csv",
+            *(f"results/figures/phase_plane_{plane}.pdf"
+              for plane in ("puller", "puller_zoom", "pusher", "reduced_puller", "reduced_pusher"))]
 
 
 def snakemake(*arguments, cwd):
@@ -51,6 +54,27 @@ def test_quick_config_builds_every_product(quick_run):
         assert path.is_file() and path.stat().st_size > 0, product
     for log in (quick_run / "results" / "logs").glob("*.log"):
         assert "Traceback" not in log.read_text(), log.name
+
+
+def test_pusher_plane_is_the_reversed_puller_plane(quick_run):
+    """Computed from its own beat in its own jobs, the pusher's field is the puller's negated."""
+    from leishsim.io import read_table
+
+    for puller, pusher in (("puller", "pusher"), ("reduced_puller", "reduced_pusher")):
+        pulling = read_table(quick_run / f"results/phase_planes/{puller}.parquet")[0]
+        pushing = read_table(quick_run / f"results/phase_planes/{pusher}.parquet")[0]
+        assert (pulling["masked"] == pushing["masked"]).all() and (~pulling["masked"]).any()
+        for column in ("hdot", "thetadot"):
+            scale = pulling[column].abs().max()
+            assert (pulling[column] + pushing[column]).abs().max() < 1e-9 * scale
+
+
+def test_drag_table_marks_cells_through_the_wall(quick_run):
+    table = pd.read_csv(quick_run / "results/tables/drag_difference.csv")
+    through = table["min_gap"] <= 0
+    assert through.any() and table.loc[through, "drag_difference"].isna().all()
+    assert (table.loc[~through, "drag_difference"] > 0).all()
+    assert r"$\cdot$" in (quick_run / "results/tables/drag_difference.tex").read_text()
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run):

@@ -60,5 +60,10 @@ def phase_plane_chunks(wildcards):
     return [f"results/phase_planes/{wildcards.plane}/theta_{k:03d}.parquet" for k in range(points)]
 
 
+def plane_grid(plane):
+    """The keys of a plane that its field depends on (not its title or trajectory starts)."""
+    return {key: PHASE_PLANES[plane][key] for key in ("mode", "body_volume_factor", "h", "theta_over_pi")}
+
+
 def phase_plane_figures():
     return [f"results/figures/phase_plane_{plane}.pdf" for plane in PHASE_PLANES]

@@ -16,7 +16,7 @@ rule phase_plane_chunk:
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
-        plane=lambda wildcards: PHASE_PLANES[wildcards.plane],
+        plane=lambda wildcards: plane_grid(wildcards.plane),
         n_phases=config["phase_planes"]["n_phases"],
         contact_gap=config["phase_planes"]["contact_gap"],
     threads: 1

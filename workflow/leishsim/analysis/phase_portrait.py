@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-TRAJECTORY_ENDS = ("duration", "contact", "far field")
+TRAJECTORY_ENDS = ("duration", "contact", "far field", "grid edge")
 
 
 @dataclass(frozen=True)
@@ -54,6 +54,15 @@ class PlanarField:
     def inside(self, h, theta):
         return self.h[0] <= h <= self.h[-1] and self.theta[0] <= theta <= self.theta[-1]
 
+    def exit_reason(self, h, theta):
+        """Why the field is unknown at (h, θ): "far field" above the grid, "grid edge" beside
+        or below it, else "contact" (a cell with a masked corner)."""
+        if h > self.h[-1]:
+            return "far field"
+        if not self.inside(h, theta):
+            return "grid edge"
+        return "contact"
+
     def velocity(self, h, theta):
         """Bilinear (ḣ, θ̇) at (h, θ); NaN outside the grid or in a cell with a masked corner."""
         if not self.inside(h, theta):
@@ -71,9 +80,9 @@ def trajectory(field, h0, theta0, *, duration, step):
     """Solution of ḣ = F, θ̇ = G on the interpolated ``field`` from (h0, θ0).
 
     Classical RK4 with a fixed ``step``, until ``duration`` or until the next step would
-    need the field where it is masked ("contact") or above the grid ("far field").
-    Returns (DataFrame with columns t, h, theta; the reason it ended, one of
-    :data:`TRAJECTORY_ENDS`).
+    need the field where it is unknown: in a masked cell ("contact"), above the grid
+    ("far field") or beside it ("grid edge"). Returns (DataFrame with columns t, h,
+    theta; the reason it ended, one of :data:`TRAJECTORY_ENDS`).
     """
     state = np.array([h0, theta0], dtype=float)
     rows = [(0.0, *state)]
@@ -84,15 +93,15 @@ def trajectory(field, h0, theta0, *, duration, step):
     t = 0.0
     while t < duration - 1e-12:
         dt = min(step, duration - t)
-        k1 = rate(state)
-        k2 = rate(state + 0.5 * dt * k1)
-        k3 = rate(state + 0.5 * dt * k2)
-        k4 = rate(state + dt * k3)
-        proposal = state + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-        if not np.all(np.isfinite(proposal)):
-            return pd.DataFrame(rows, columns=["t", "h", "theta"]), (
-                "far field" if state[0] + dt * np.nan_to_num(k1[0]) > field.h[-1] else "contact")
-        state, t = proposal, t + dt
+        stages = []
+        for fraction in (0.0, 0.5, 0.5, 1.0):
+            point = state + fraction * dt * stages[-1] if stages else state
+            k = rate(point)
+            if not np.all(np.isfinite(k)):
+                return pd.DataFrame(rows, columns=["t", "h", "theta"]), field.exit_reason(*point)
+            stages.append(k)
+        k1, k2, k3, k4 = stages
+        state, t = state + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4), t + dt
         rows.append((t, *state))
     return pd.DataFrame(rows, columns=["t", "h", "theta"]), "duration"
 
@@ -163,6 +172,27 @@ def sample_trajectories(field, starts, *, duration, step):
     return pd.concat(frames, ignore_index=True)[["trajectory", "t", "h", "theta", "end"]]
 
 
+def theta_nullcline(field):
+    """Crossings of θ̇ = 0 along each grid row, away from θ = 0 and π (where θ̇ vanishes by
+    symmetry): DataFrame with columns h, theta, dG_dtheta (the slope of θ̇ across it:
+    negative where nearby orientations turn towards it) and hdot (ḣ there).
+    """
+    rows = []
+    interior = np.sin(field.theta) > 1e-9
+    for i, h in enumerate(field.h):
+        g, f = field.thetadot[i], field.hdot[i]
+        for j in range(len(field.theta) - 1):
+            if not (interior[j] and interior[j + 1]) or not np.all(np.isfinite(g[j:j + 2])):
+                continue
+            if g[j] == 0.0 or g[j] * g[j + 1] < 0:
+                weight = g[j] / (g[j] - g[j + 1])
+                step = field.theta[j + 1] - field.theta[j]
+                rows.append({"h": h, "theta": field.theta[j] + weight * step,
+                             "dG_dtheta": (g[j + 1] - g[j]) / step,
+                             "hdot": (1 - weight) * f[j] + weight * f[j + 1]})
+    return pd.DataFrame(rows, columns=["h", "theta", "dG_dtheta", "hdot"])
+
+
 def plane_summary(frame, trajectories, points):
     """Key numbers of one phase plane: grid, averaging errors, fixed points, where trajectories go.
 
@@ -170,7 +200,10 @@ def plane_summary(frame, trajectories, points):
     ``points``: :func:`fixed_points`. "uncertain_sign_fraction" is the share of solved
     points where |θ̇| does not exceed its averaging-error estimate.
     """
-    solved = frame[~frame["masked"]]
+    # θ̇ vanishes by symmetry at θ = 0 and π, which says nothing of the averaging error
+    solved = frame[~frame["masked"] & (np.sin(frame["theta"]) > 1e-9)]
+    nullcline = theta_nullcline(PlanarField.from_frame(frame))
+    lowest = nullcline.loc[nullcline["h"].idxmin()] if len(nullcline) else None
     ends = trajectories.groupby("trajectory").tail(1)
     contact = ends[ends["end"] == "contact"]
     counts = ends["end"].value_counts()
@@ -187,6 +220,12 @@ def plane_summary(frame, trajectories, points):
                                        for row in points.itertuples()) or "none",
         "trajectories": len(ends),
         **{f"ending_{end.replace(' ', '_')}": int(counts.get(end, 0)) for end in TRAJECTORY_ENDS},
+        "theta_nullcline_attracting": bool(len(nullcline)) and bool((nullcline["dG_dtheta"] < 0).all()),
+        "theta_nullcline_repelling": bool(len(nullcline)) and bool((nullcline["dG_dtheta"] > 0).all()),
+        "theta_nullcline_hdot_max": float(nullcline["hdot"].max()) if len(nullcline) else np.nan,
+        "theta_nullcline_hdot_min": float(nullcline["hdot"].min()) if len(nullcline) else np.nan,
+        "theta_nullcline_lowest_h": float(lowest["h"]) if lowest is not None else np.nan,
+        "theta_nullcline_lowest_theta_over_pi": float(lowest["theta"] / np.pi) if lowest is not None else np.nan,
         "contact_theta_over_pi_mean": float(contact["theta"].mean() / np.pi) if len(contact) else np.nan,
         "contact_h_mean": float(contact["h"].mean()) if len(contact) else np.nan,
     }

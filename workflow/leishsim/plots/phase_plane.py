@@ -32,16 +32,19 @@ def plot_phase_plane(frame, trajectories, fixed_points, *, title):
     shape = (len(h), len(theta))
     hdot = np.ma.masked_invalid(grid["hdot"].to_numpy().reshape(shape))
     thetadot = np.ma.masked_invalid(grid["thetadot"].to_numpy().reshape(shape))
+    # θ̇ = 0 at θ = 0 and π by symmetry: not drawn as a nullcline
+    thetadot[:, np.sin(np.pi * theta) < 1e-9] = np.ma.masked
     edge = (grid["h"] - grid["min_gap"]).to_numpy().reshape(shape)[0]
 
-    figure, ax = plt.subplots(figsize=(5.0, 3.8))
+    figure, ax = plt.subplots(figsize=(5.0, 4.0))
     ax.fill_between(theta, h[0], np.clip(edge, h[0], h[-1]), color="0.85", lw=0)
     ax.plot(theta, np.clip(edge, h[0], h[-1]), "k--", lw=1.0)
     if np.ptp(hdot.filled(0)) > 0:
         ax.contour(theta, h, hdot, levels=[0.0], colors="tab:blue", linestyles="--", linewidths=1.2)
     if np.ptp(thetadot.filled(0)) > 0:
         ax.contour(theta, h, thetadot, levels=[0.0], colors="tab:red", linestyles="--", linewidths=1.2)
-    uncertain = grid[~grid["masked"] & (grid["thetadot"].abs() <= grid["thetadot_error"])]
+    uncertain = grid[~grid["masked"] & (np.sin(grid["theta"]) > 1e-9)
+                     & (grid["thetadot"].abs() <= grid["thetadot_error"])]
     ax.plot(uncertain["theta"] / np.pi, uncertain["h"], ".", color="0.5", ms=3)
     for _, path in trajectories.groupby("trajectory"):
         ax.plot(path["theta"] / np.pi, path["h"], "k-", lw=0.9)
@@ -59,6 +62,6 @@ def plot_phase_plane(frame, trajectories, fixed_points, *, title):
                Line2D([], [], color="k", label="trajectory")]
     if len(uncertain):
         handles.append(Line2D([], [], color="0.5", marker=".", ls="", label=r"$|\dot\theta| \leq$ error"))
-    ax.legend(handles=handles, fontsize=7, loc="upper right", framealpha=0.9)
-    figure.tight_layout()
+    figure.legend(handles=handles, fontsize=7, loc="lower center", ncol=len(handles), frameon=False)
+    figure.tight_layout(rect=(0, 0.06, 1, 1))
     return figure

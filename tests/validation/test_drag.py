@@ -1,0 +1,65 @@
+"""Drag on the halves of a translating body: the cut-surface integral against exact
+areas and Stokes's uniform traction, and Table 1's trends (Walker et al. 2019, §3.2)."""
+
+import numpy as np
+import pytest
+
+from leishsim.analysis.drag import drag_difference, drag_difference_table, half_drags, side_integral
+from leishsim.geometry import icosphere
+from leishsim.stokes.solve import SingleLayer, solve_dense
+from leishsim.swimmer import Morphology
+
+COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
+
+
+@pytest.mark.parametrize("offset", [0.0, 0.3, -0.55])
+def test_cut_area_of_a_sphere_is_its_cap(offset):
+    """∫ 1 dS over {(y − p)·m < 0} of the unit sphere is the cap area 2π (1 + d), d = p·m."""
+    sphere = icosphere(3)
+    normal = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
+    ones = np.zeros((len(sphere.vertices), 3))
+    ones[:, 0] = 1.0
+    area = side_integral(sphere, ones, offset * normal, normal)[0]
+    assert area == pytest.approx(2 * np.pi * (1 + offset), rel=2e-4)
+
+
+def test_each_half_of_a_translating_sphere_carries_half_the_stokes_drag():
+    """Free space: the traction on a translating sphere is uniform, 3µU/2a (Stokes 1851),
+    so any plane through the centre splits the drag 6πµaU into equal halves."""
+    radius = 0.4
+    sphere = icosphere(3, radius=radius)
+    layer = SingleLayer.assemble(sphere, wall=False)
+    density = solve_dense(layer.matrix, np.tile([1.0, 0.0, 0.0], len(layer.nodes))).reshape(-1, 3)
+    assert np.allclose(density, [1.5 / radius, 0, 0], atol=2e-3 * 1.5 / radius)
+    for normal in ([0.0, 1.0, 0.0], [1.0, 1.0, 0.0] / np.sqrt(2)):
+        half = side_integral(sphere, density, np.zeros(3), np.array(normal))
+        assert half[0] == pytest.approx(3 * np.pi * radius, rel=1e-3)
+
+
+def test_wall_half_drags_more_and_the_difference_fades_with_height():
+    near = drag_difference(0.8, 0.4 * np.pi, morphology=COARSE)
+    mid = drag_difference(1.6, 0.4 * np.pi, morphology=COARSE)
+    far = drag_difference(30.0, 0.4 * np.pi, morphology=COARSE)
+    assert near > mid > far > 0
+    assert far < 0.05 * near
+
+
+def test_table_trends_and_intersections():
+    """Table 1: larger at lower h and for larger bodies; "·" where the straight cell
+    reaches the wall (θ = 0.2π, h = 0.6: the tip would be 0.45 below it)."""
+    settings = {"h": [0.6, 1.2], "theta_over_pi": [0.2, 0.5], "body_lengths": [0.11, 1.1],
+                "body_length_theta_over_pi": 0.4}
+    table = drag_difference_table(settings, morphology=COARSE)
+    angle = table[table["part"] == "angle"].set_index(["h", "theta_over_pi"])["drag_difference"]
+    assert np.isnan(angle[(0.6, 0.2)]) and np.isfinite(angle[(1.2, 0.2)])
+    assert angle[(0.6, 0.5)] > angle[(1.2, 0.5)]
+    length = table[table["part"] == "body length"].set_index(["h", "body_length"])["drag_difference"]
+    assert length[(0.6, 1.1)] > length[(0.6, 0.11)] > 0
+    assert length[(1.2, 1.1)] > length[(1.2, 0.11)] > 0
+
+
+def test_drag_difference_refuses_bad_configurations():
+    with pytest.raises(ValueError, match="intersects the wall"):
+        half_drags(0.6, 0.2 * np.pi, morphology=COARSE)
+    with pytest.raises(ValueError, match="no half faces the wall"):
+        half_drags(2.0, 0.0, morphology=COARSE)
