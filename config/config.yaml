@@ -32,7 +32,7 @@ drag_difference:
 phase_planes:
   n_phases: 16
   contact_gap: 0.001
-  trajectory_duration: 60.0
+  trajectory_duration: 200.0
   trajectory_step: 0.05
   planes:
     puller:

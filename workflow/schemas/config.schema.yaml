@@ -175,7 +175,7 @@ properties:
         description: Longest time of a sample trajectory on the interpolated field (units of 0.1 s).
         type: number
         exclusiveMinimum: 0
-        default: 60.0
+        default: 200.0
       trajectory_step:
         description: Runge–Kutta step of the sample trajectories (units of 0.1 s).
         type: number
