@@ -57,7 +57,9 @@ def test_quick_config_builds_every_product(quick_run):
 
 
 def test_pusher_plane_is_the_reversed_puller_plane(quick_run):
-    """Computed from its own beat in its own jobs, the pusher's field is the puller's negated."""
+    """Computed from its own beat in its own jobs, the pusher's field is the puller's negated,
+    to the round-off of the phase differences relative to the instantaneous velocities,
+    which are O(1) in these units (speed ≈ 1.6, rotation rate ≈ 2.4): 1e-9 absolute."""
     from leishsim.io import read_table
 
     for puller, pusher in (("puller", "pusher"), ("reduced_puller", "reduced_pusher")):
@@ -65,8 +67,7 @@ def test_pusher_plane_is_the_reversed_puller_plane(quick_run):
         pushing = read_table(quick_run / f"results/phase_planes/{pusher}.parquet")[0]
         assert (pulling["masked"] == pushing["masked"]).all() and (~pulling["masked"]).any()
         for column in ("hdot", "thetadot"):
-            scale = pulling[column].abs().max()
-            assert (pulling[column] + pushing[column]).abs().max() < 1e-9 * scale
+            assert (pulling[column] + pushing[column]).abs().max() < 1e-9
 
 
 def test_drag_table_marks_cells_through_the_wall(quick_run):
