@@ -18,6 +18,7 @@ include: "workflow/rules/validation.smk"
 include: "workflow/rules/drag.smk"
 include: "workflow/rules/phase_plane.smk"
 include: "workflow/rules/trajectories.smk"
+include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/video.smk"
 
 
@@ -30,6 +31,11 @@ rule all:
         rules.drag_difference_table.output,
         phase_plane_figures(),
         rules.phase_plane_summary.output,
+        rules.long_time_figure.output,
+        rules.beat_plane_alignment_figure.output,
+        rules.long_time_summary.output,
+        expand(rules.long_time_movie.output, run=config["long_time"]["movies"]),
+        expand(rules.sweep_figure.output, sweep=SWEEPS),
         rules.video_frames_figure.output,
         rules.beat_parameters_table.output,
         rules.fourier_spectrum_figure.output,

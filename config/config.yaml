@@ -78,6 +78,44 @@ phase_planes:
       starts: [[0.2, 1.85], [0.3, 1.85], [0.4, 1.85], [0.5, 1.85], [0.6, 1.85], [0.7, 1.85], [0.8, 1.85],
                [0.9, 1.85], [0.4, 1.0], [0.6, 1.0], [0.5, 0.6], [0.75, 0.5]]
 
+long_time:
+  steps_per_beat: 20
+  runs:
+    puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 40, wall_force: 10000.0}
+    pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.6, beats: 40, wall_force: 10000.0}
+    collision: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 40, wall_force: 0.0}
+    collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.6, beats: 30, wall_force: 0.0}
+    deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 40, wall_force: 0.0}
+    alignment_default: {mode: puller, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1, beats: 20, wall_force: 10000.0}
+    alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1,
+                        beats: 20, wall_force: 10000.0}
+  trajectory_figure: [puller_parallel, pusher_parallel]
+  alignment_figure: [alignment_default, alignment_reduced]
+  movies: [collision, deflection_passive, puller_parallel, pusher_parallel]
+  movie_fps: 20
+
+sweeps:
+  body_length_repulsive:
+    parameter: body_length
+    values: [0.7, 0.9, 1.1, 1.3, 1.5, 1.7]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 10000.0}
+    plot: path
+  body_length_passive:
+    parameter: body_length
+    values: [0.7, 0.9, 1.1, 1.3, 1.5, 1.7]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 0.0}
+    plot: angle
+  aspect_ratio:
+    parameter: aspect_ratio
+    values: [2.0, 3.0, 4.0, 5.0]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 10000.0}
+    plot: path
+  wall_force:
+    parameter: wall_force
+    values: [1000.0, 3000.0, 10000.0, 30000.0]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 10000.0}
+    plot: path
+
 video:
   seed: 2019
   population: 126

@@ -54,6 +54,32 @@ phase_planes:
       theta_over_pi: {start: 0.3, stop: 0.7, points: 3}
       starts: [[0.4, 1.9]]
 
+long_time:
+  steps_per_beat: 6
+  runs:
+    puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 10000.0}
+    pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 10000.0}
+    collision: {mode: puller, theta_over_pi: 0.2, h: 1.03, beats: 2, wall_force: 0.0}
+    collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.1, beats: 1, wall_force: 0.0}
+    deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 0.0}
+    alignment_default: {mode: puller, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1, beats: 1, wall_force: 10000.0}
+    alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1,
+                        beats: 1, wall_force: 10000.0}
+
+sweeps:
+  body_length_repulsive:
+    values: [0.7, 1.7]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 1, wall_force: 10000.0}
+  body_length_passive:
+    values: [0.7, 1.7]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 1, wall_force: 0.0}
+  aspect_ratio:
+    values: [2.0, 5.0]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 1, wall_force: 10000.0}
+  wall_force:
+    values: [1000.0, 10000.0]
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 1, wall_force: 10000.0}
+
 video:
   population: 6
   degraded_population: 3

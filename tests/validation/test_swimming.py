@@ -107,6 +107,8 @@ def test_head_on_approach_without_a_wall_force_ends_in_contact_before_crossing()
     assert (trajectory["status"].iloc[:-1] == "running").all()
     assert trajectory["min_gap"].min() >= HEAD_ON["control"].contact_gap
     assert trajectory["t"].iloc[-1] < HEAD_ON["duration"]
+    # refused steps are halved down to min_step, so contact is declared close to the wall
+    assert trajectory["min_gap"].iloc[-1] < 0.01
 
 
 def test_head_on_approach_with_the_wall_force_never_crosses_the_wall():

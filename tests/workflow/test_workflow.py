@@ -24,7 +24,13 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/tables/solver_v
             "results/tables/tracking_accuracy.csv", "results/tables/drag_difference.csv",
             "results/tables/drag_difference.tex", "results/tables/phase_planes.csv",
             *(f"results/figures/phase_plane_{plane}.pdf"
-              for plane in ("puller", "puller_zoom", "pusher", "reduced_puller", "reduced_pusher"))]
+              for plane in ("puller", "puller_zoom", "pusher", "reduced_puller", "reduced_pusher")),
+            "results/figures/long_time_trajectory.pdf", "results/figures/beat_plane_alignment.pdf",
+            "results/tables/long_time.csv",
+            *(f"results/movies/{run}.mp4" for run in ("collision", "deflection_passive", "puller_parallel",
+                                                      "pusher_parallel")),
+            *(f"results/figures/sweep_{sweep}.pdf"
+              for sweep in ("body_length_repulsive", "body_length_passive", "aspect_ratio", "wall_force"))]
 
 
 def snakemake(*arguments, cwd):
@@ -76,6 +82,17 @@ def test_drag_table_marks_cells_through_the_wall(quick_run):
     assert through.any() and table.loc[through, "drag_difference"].isna().all()
     assert (table.loc[~through, "drag_difference"] > 0).all()
     assert r"$\cdot$" in (quick_run / "results/tables/drag_difference.tex").read_text()
+
+
+def test_long_time_table_lists_every_run_with_an_outcome(quick_run):
+    from leishsim.analysis.long_time import OUTCOMES
+
+    table = pd.read_csv(quick_run / "results/tables/long_time.csv")
+    assert len(table) == 7 + 8  # the quick config's runs and sweep values
+    assert table["outcome"].isin(OUTCOMES).all()
+    collision = table.set_index("run").loc["collision"]
+    assert collision["outcome"] == "contact" and collision["contact_part"] == "flagellum"
+    assert collision["contact_distance_from_tip"] < 0.1  # head-on, the tip touches first
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run):

@@ -67,3 +67,24 @@ def plane_grid(plane):
 
 def phase_plane_figures():
     return [f"results/figures/phase_plane_{plane}.pdf" for plane in PHASE_PLANES]
+
+
+# Long-time runs and sweeps (trajectories.smk, sweeps.smk): one job per run and per sweep value.
+LONG_TIME_RUNS = config["long_time"]["runs"]
+RUN_PATTERN = "|".join(LONG_TIME_RUNS)
+SWEEPS = config["sweeps"]
+SWEEP_PATTERN = "|".join(SWEEPS) or "(?!)"
+
+
+def sweep_run(sweep, member):
+    """The run spec of one sweep value: the sweep's run with its parameter set."""
+    settings = SWEEPS[sweep]
+    return {**settings["run"], settings["parameter"]: settings["values"][int(member)]}
+
+
+def sweep_members(sweep):
+    return [f"results/sweeps/{sweep}/{k:03d}.parquet" for k in range(len(SWEEPS[sweep]["values"]))]
+
+
+def long_time_runs(names):
+    return [f"results/trajectories/{name}.parquet" for name in names]

@@ -36,3 +36,96 @@ rule free_swimming_movie:
         "../../envs/leishsim.yaml"
     script:
         "../scripts/trajectory_movie.py"
+
+
+# Long-time runs near the wall (issue 7: Fig. 8, beat-plane alignment, collisions,
+# Supplementary Movies 2–5), one job per run.
+
+
+wildcard_constraints:
+    run=RUN_PATTERN,
+
+
+rule long_time_run:
+    input:
+        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/long_time.py"),
+    output:
+        "results/trajectories/{run}.parquet",
+    params:
+        swimmer=config["swimmer"],
+        beat=config["beat"],
+        run=lambda wildcards: LONG_TIME_RUNS[wildcards.run],
+        steps_per_beat=config["long_time"]["steps_per_beat"],
+    threads: 1
+    log:
+        "results/logs/trajectories/{run}.log",
+    benchmark:
+        "results/benchmarks/trajectories/{run}.tsv"
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/long_time_run.py"
+
+
+rule long_time_movie:
+    input:
+        trajectory=rules.long_time_run.output[0],
+        sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py"),
+    output:
+        "results/movies/{run}.mp4",
+    params:
+        fps=config["long_time"]["movie_fps"],
+        wall=True,
+    log:
+        "results/logs/trajectories/{run}_movie.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/trajectory_movie.py"
+
+
+rule long_time_figure:
+    input:
+        runs=long_time_runs(config["long_time"]["trajectory_figure"]),
+        sources=package_sources("plots/long_time.py", "analysis/long_time.py"),
+    output:
+        "results/figures/long_time_trajectory.pdf",
+    params:
+        names=config["long_time"]["trajectory_figure"],
+    log:
+        "results/logs/trajectories/long_time_figure.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/long_time_figure.py"
+
+
+rule beat_plane_alignment_figure:
+    input:
+        runs=long_time_runs(config["long_time"]["alignment_figure"]),
+        sources=package_sources("plots/long_time.py", "analysis/long_time.py"),
+    output:
+        "results/figures/beat_plane_alignment.pdf",
+    params:
+        names=config["long_time"]["alignment_figure"],
+    log:
+        "results/logs/trajectories/beat_plane_alignment_figure.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/beat_plane_alignment_figure.py"
+
+
+rule long_time_summary:
+    input:
+        runs=long_time_runs(LONG_TIME_RUNS),
+        sweeps=[member for sweep in SWEEPS for member in sweep_members(sweep)],
+        sources=package_sources("analysis/long_time.py"),
+    output:
+        "results/tables/long_time.csv",
+    log:
+        "results/logs/trajectories/long_time_summary.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/long_time_summary.py"

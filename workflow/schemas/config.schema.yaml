@@ -6,7 +6,7 @@ description: >
   of L = 10 µm. Unknown keys are errors.
 type: object
 additionalProperties: false
-required: [swimmer, beat, free_swimming, drag_difference, phase_planes, video, videos, validation, figures]
+required: [swimmer, beat, free_swimming, drag_difference, phase_planes, long_time, sweeps, video, videos, validation, figures]
 properties:
   swimmer:
     description: Geometry and surface mesh of the virtual promastigote (cell frame, DESIGN.md §2).
@@ -217,6 +217,70 @@ properties:
                 items: {type: number}
                 minItems: 2
                 maxItems: 2
+  long_time:
+    description: >
+      Long-time simulations near the wall (Walker et al. 2019, §3.2, §3.5, Fig. 8, Supplementary
+      Movies 2–5): each run is one job, results/trajectories/<run>.parquet; outcomes and contact
+      points in results/tables/long_time.csv.
+    type: object
+    additionalProperties: false
+    required: [steps_per_beat, runs, trajectory_figure, alignment_figure, movies, movie_fps]
+    properties:
+      steps_per_beat:
+        description: Largest Heun step as a fraction of the beat period (the step shrinks near the wall).
+        type: integer
+        minimum: 2
+        default: 20
+      runs:
+        description: The runs by name.
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9]+(_[A-Za-z0-9]+)*$"}
+        additionalProperties: {$ref: "#/$defs/run"}
+      trajectory_figure:
+        description: Runs drawn in results/figures/long_time_trajectory.pdf (Fig. 8).
+        type: array
+        items: {type: string}
+        minItems: 1
+      alignment_figure:
+        description: Runs whose beat-plane tilt is drawn in results/figures/beat_plane_alignment.pdf.
+        type: array
+        items: {type: string}
+        minItems: 1
+      movies:
+        description: Runs rendered as results/movies/<run>.mp4.
+        type: array
+        items: {type: string}
+      movie_fps:
+        description: Frames per second of the movies (one frame per accepted step).
+        type: integer
+        minimum: 1
+        default: 20
+  sweeps:
+    description: >
+      Morphology and wall-force sweeps (Appendix C, Fig. C.1): every value is its own job,
+      results/sweeps/<sweep>/<index>.parquet, drawn in results/figures/sweep_<sweep>.pdf.
+    type: object
+    propertyNames: {pattern: "^[A-Za-z0-9]+(_[A-Za-z0-9]+)*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [parameter, values, run, plot]
+      properties:
+        parameter:
+          description: The run key that varies.
+          enum: [body_length, aspect_ratio, body_volume_factor, wall_force]
+        values:
+          description: Its values, one job each.
+          type: array
+          items: {type: number, exclusiveMinimum: 0}
+          minItems: 1
+        run:
+          description: The run every member starts from.
+          $ref: "#/$defs/run"
+        plot:
+          description: "path: smoothed (θ/π, h) paths; angle: θ/π against time."
+          enum: [path, angle]
   video:
     description: >
       Synthetic microscopy with ground truth (Walker et al. 2019, §2.1–2.2, §3.1): the cell
@@ -326,3 +390,17 @@ $defs:
       start: {type: number, description: First value.}
       stop: {type: number, description: Last value (≥ start).}
       points: {type: integer, minimum: 2, description: Number of evenly spaced values.}
+  run:
+    type: object
+    additionalProperties: false
+    required: [mode, theta_over_pi, h, beats, wall_force]
+    properties:
+      mode: {enum: [puller, pusher], description: Direction of the beat's wave.}
+      theta_over_pi: {type: number, description: Initial angle θ/π of the cell axis (phase-plane convention).}
+      h: {type: number, exclusiveMinimum: 0, description: Initial height of the flagellar base.}
+      tilt_over_pi: {type: number, default: 0.0, description: Initial turn of the beat plane about the cell axis, /π.}
+      beats: {type: number, exclusiveMinimum: 0, description: Duration in beat periods.}
+      wall_force: {type: number, minimum: 0, description: Strength g of the repulsive wall force (0 for none; the run then stops at contact).}
+      body_length: {type: number, exclusiveMinimum: 0, description: Body length at the swimmer's aspect ratio (default the swimmer's).}
+      aspect_ratio: {type: number, exclusiveMinimum: 0, description: Body length / diameter at its length.}
+      body_volume_factor: {type: number, exclusiveMinimum: 0, description: Body volume relative to the swimmer's, aspect ratio kept.}

@@ -1,15 +1,15 @@
 """Render a trajectory as a movie of the beating swimmer (lab frame, beat plane)."""
 
+from leishsim.analysis.long_time import swimmer_of
 from leishsim.dynamics.integrate import trajectory_state
 from leishsim.io import read_table
 from leishsim.plots.movie import render_frames, write_mp4
 from leishsim.runtime import snakemake_job
-from leishsim.swimmer import VirtualPromastigote
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params
     trajectory, provenance = read_table(snakemake.input.trajectory)
-    cell = VirtualPromastigote.from_config(provenance["parameters"]["swimmer"], provenance["parameters"]["beat"])
+    cell = swimmer_of(provenance["parameters"])
     meshes, paths = [], []
     for k, (_, row) in enumerate(trajectory.iterrows()):
         t, x0, orientation = trajectory_state(row)

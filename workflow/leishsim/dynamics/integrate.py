@@ -12,9 +12,10 @@ second order in Δt; Q⁺ is projected onto SO(3) so it stays a proper rotation 
 Step size (:class:`StepControl`): near the wall the velocities change over a distance
 comparable with the gap d between the swimmer's lowest point and the wall, so the step
 shrinks with it, Δt = clip(Δt_max · d / d_ref, Δt_min, Δt_max). Without a wall force, a
-trial state whose gap falls below ``contact_gap`` ends the run with status "contact",
-at the last accepted state, before any surface point can cross the wall; with the force,
-a trial state through the wall is refused and the step halved.
+trial state whose gap falls below ``contact_gap`` is refused and the step halved, down to
+Δt_min; if that too is refused, the run ends with status "contact" at the last accepted
+state, before any surface point can cross the wall. With the force, a trial state through
+the wall is refused and the step halved until one is accepted.
 """
 
 from dataclasses import dataclass
@@ -105,11 +106,14 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
         U, W = velocity(t, x, Q)
         dt = min(control.step(gap), end - t)
         state = heun_step(dt, U, W)
-        while state is None and wall_force is not None:
+        # a refused step is halved: with the force until it is accepted (the force must stop
+        # the swimmer), without it down to min_step, so that contact is declared close to it
+        floor = control.min_step / 1024 if wall_force is not None else control.min_step
+        while state is None and dt > floor:
             dt /= 2.0
-            if dt < control.min_step / 1024:
-                raise RuntimeError(f"step size underflow at t = {t:g}: the wall force does not stop the swimmer")
             state = heun_step(dt, U, W)
+        if state is None and wall_force is not None:
+            raise RuntimeError(f"step size underflow at t = {t:g}: the wall force does not stop the swimmer")
         if state is None:
             status = "contact"
         else:

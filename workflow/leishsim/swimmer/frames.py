@@ -33,3 +33,18 @@ def planar_angle(orientation):
     """
     axis = np.asarray(orientation, dtype=float)[..., :, 0]
     return np.arctan2(axis[..., 1], -axis[..., 0])
+
+
+def tilted_orientation(theta, tilt):
+    """Q of the configuration θ with the beat plane turned by ``tilt`` (radians) about the
+    cell x1 axis: tilt 0 is the planar configuration, whose beat plane contains the wall normal."""
+    c, s = np.cos(tilt), np.sin(tilt)
+    about_x1 = np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+    return planar_orientation(theta) @ about_x1
+
+
+def beat_plane_tilt(orientation):
+    """Angle (radians, in [0, π/2]) by which the beat plane misses the wall normal x̂1:
+    arcsin |x3·x̂1|, zero when the beat plane contains the normal."""
+    normal = np.asarray(orientation, dtype=float)[..., 0, 2]
+    return np.arcsin(np.clip(np.abs(normal), 0.0, 1.0))

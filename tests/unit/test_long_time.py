@@ -1,0 +1,89 @@
+"""Reading long-time trajectories: phase-plane coordinates, beat averages, outcomes, the
+contact point on the mesh, and the swimmers of run specs."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from leishsim.analysis.long_time import (beat_averaged_path, classify, contact_point, planar_path, run_swimmer,
+                                         start_and_end_meshes)
+from leishsim.analysis.phase_plane import contact_height
+from leishsim.swimmer import Morphology, VirtualPromastigote
+from leishsim.swimmer.frames import beat_plane_tilt, planar_orientation, tilted_orientation
+
+COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
+CELL = VirtualPromastigote(COARSE)
+PERIOD = CELL.period
+
+
+def table(t, h, theta, tilt=None, status="completed"):
+    """A trajectory table with x0 = (h, 0, 0) and the tilted planar orientation."""
+    tilt = np.zeros_like(t) if tilt is None else tilt
+    rows = []
+    for time, height, angle, turn in zip(t, h, theta, tilt):
+        Q = tilted_orientation(angle, turn)
+        row = {"t": time, "x0_1": height, "x0_2": 0.0, "x0_3": 0.0, "status": "running", "min_gap": 1.0}
+        row.update({f"q_{i + 1}{j + 1}": Q[i, j] for i in range(3) for j in range(3)})
+        rows.append(row)
+    frame = pd.DataFrame(rows)
+    frame.loc[frame.index[-1], "status"] = status
+    return frame
+
+
+def test_planar_path_recovers_height_angle_and_tilt():
+    t = np.linspace(0, 1, 5)
+    path = planar_path(table(t, 1 + t, np.pi * (0.3 + 0.1 * t), 0.2 * t))
+    assert np.allclose(path["h"], 1 + t)
+    assert np.allclose(path["theta"], np.pi * (0.3 + 0.1 * t))
+    # at θ = 0.3π a turn ψ about the cell axis tilts the beat plane by arcsin(sin ψ sin θ)
+    assert np.allclose(path["tilt"], np.arcsin(np.sin(0.2 * t) * np.sin(np.pi * (0.3 + 0.1 * t))))
+
+
+def test_tilt_is_zero_for_the_planar_configuration_and_the_turn_when_parallel():
+    assert beat_plane_tilt(planar_orientation(0.7)) == pytest.approx(0.0, abs=1e-15)
+    assert beat_plane_tilt(tilted_orientation(np.pi / 2, 0.3)) == pytest.approx(0.3, rel=1e-12)
+
+
+def test_beat_average_removes_the_beat_and_keeps_the_drift():
+    t = np.linspace(0.0, 6 * PERIOD, 601)
+    h = 0.8 + 0.05 * t + 0.02 * np.sin(2 * np.pi * t / PERIOD + 0.4)
+    averaged = beat_averaged_path(planar_path(table(t, h, np.full_like(t, 1.5))), PERIOD)
+    assert averaged["t"].iloc[0] == pytest.approx(PERIOD / 2, rel=1e-9)
+    assert np.allclose(averaged["h"], 0.8 + 0.05 * averaged["t"], atol=1e-5)
+
+
+@pytest.mark.parametrize("h, status, outcome", [
+    (lambda t: 1.0 - 0.02 * t, "contact", "contact"),
+    (lambda t: 0.6 + 0.1 * t, "completed", "deflected"),
+    (lambda t: 0.45 + 0.001 * np.sin(2 * np.pi * t / PERIOD), "completed", "stable near wall"),
+    (lambda t: 0.6 - 0.05 * t, "completed", "undetermined"),
+])
+def test_outcomes(h, status, outcome):
+    t = np.linspace(0, 8 * PERIOD, 400)
+    assert classify(table(t, h(t), np.full_like(t, np.pi / 2), status=status), PERIOD) == outcome
+
+
+def test_contact_point_is_the_flagellar_tip_head_on_and_the_body_facing_away():
+    theta = 0.2 * np.pi
+    edge = contact_height(CELL, theta, n_phases=64)
+    head_on = contact_point(CELL, table(np.zeros(1), np.array([edge + 1e-3]), np.array([theta])).iloc[0])
+    assert head_on["part"] == "flagellum" and head_on["distance_from_tip"] < 0.05
+    away = contact_point(CELL, table(np.zeros(1), np.array([1.2]), np.array([np.pi])).iloc[0])
+    assert away["part"] == "body" and away["gap"] == pytest.approx(0.1, abs=0.01)
+
+
+def test_start_and_end_meshes_follow_the_trajectory():
+    t = np.array([0.0, 0.1])
+    start, end = start_and_end_meshes(CELL, table(t, np.array([1.0, 2.0]), np.array([1.0, 1.0])))
+    shift = end["body"].vertices.mean(axis=0) - start["body"].vertices.mean(axis=0)
+    assert np.allclose(shift, [1.0, 0.0, 0.0], atol=1e-12)
+
+
+def test_run_swimmer_applies_the_morphology_keys():
+    base = {"body_length": 1.1, "body_diameter": 0.35}
+    longer = run_swimmer(base, {}, {"mode": "puller", "body_length": 1.7}).morphology
+    assert longer.body_length == 1.7 and longer.body_diameter == pytest.approx(1.7 * 0.35 / 1.1)
+    stubby = run_swimmer(base, {}, {"mode": "pusher", "aspect_ratio": 2.0})
+    assert stubby.beat.mode == "pusher" and stubby.morphology.body_diameter == pytest.approx(0.55)
+    small = run_swimmer(base, {}, {"mode": "puller", "body_volume_factor": 0.01}).morphology
+    assert small.body_length * small.body_diameter**2 == pytest.approx(0.01 * 1.1 * 0.35**2)

@@ -1,0 +1,173 @@
+"""Long-time trajectories near the wall: phase-plane coordinates, beat averages, outcomes, contact.
+
+Walker et al. (2019), §3.2, §3.5, Fig. 8 and Appendix C. A trajectory table of
+:func:`leishsim.dynamics.simulate` is read in the coordinates of the phase plane
+(:mod:`leishsim.swimmer.frames`): the height h of the flagellar base, the angle θ of
+the cell axis projected on the lab x̂1x̂2 plane, and the tilt of the beat plane away
+from the wall normal.
+
+Outcome of a run (:func:`classify`), from its beat-averaged height h̄(t) (a running
+mean over one beat period) over the last ``SETTLE_BEATS`` beats:
+
+- "contact": the run stopped because the swimmer reached the wall (status "contact");
+- "deflected": h̄ rose by more than ``DEFLECTION_RISE`` above its lowest value and is
+  still rising at the end;
+- "stable near wall": h̄ changed by less than ``STABLE_DRIFT`` over the last beats while
+  within ``NEAR_WALL`` of the wall;
+- "undetermined": none of these (a longer run is needed).
+"""
+
+import numpy as np
+import pandas as pd
+
+from leishsim.dynamics import StepControl, WallForce, simulate
+from leishsim.dynamics.integrate import trajectory_state
+from leishsim.dynamics.velocity import lab_mesh
+from leishsim.swimmer import Morphology, VirtualPromastigote
+from leishsim.swimmer.frames import beat_plane_tilt, planar_angle, tilted_orientation
+
+SETTLE_BEATS = 3
+DEFLECTION_RISE = 0.1
+STABLE_DRIFT = 0.02
+NEAR_WALL = 1.0
+OUTCOMES = ("contact", "deflected", "stable near wall", "undetermined")
+
+
+def _orientations(trajectory):
+    return np.stack([trajectory[[f"q_{i}{j}" for j in (1, 2, 3)]].to_numpy() for i in (1, 2, 3)], axis=1)
+
+
+def planar_path(trajectory):
+    """Columns t, x0_1, x0_2, h, theta (radians), tilt (radians) of a trajectory table."""
+    orientations = _orientations(trajectory)
+    return pd.DataFrame({"t": trajectory["t"].to_numpy(), "x0_1": trajectory["x0_1"].to_numpy(),
+                         "x0_2": trajectory["x0_2"].to_numpy(), "h": trajectory["x0_1"].to_numpy(),
+                         "theta": planar_angle(orientations), "tilt": beat_plane_tilt(orientations)})
+
+
+def beat_averaged_path(path, period, samples_per_period=64):
+    """Running means over one beat period of every column of ``path`` (column t first).
+
+    The path is resampled linearly on a uniform grid of ``samples_per_period`` points
+    per period, then averaged over a centred window of one period; the result covers
+    [t₀ + T/2, t_end − T/2] and is empty for a run shorter than one period.
+    """
+    t = path["t"].to_numpy()
+    step = period / samples_per_period
+    grid = np.arange(t[0], t[-1] + 0.5 * step, step)
+    if len(grid) <= samples_per_period:
+        return pd.DataFrame(columns=path.columns)
+    kernel = np.ones(samples_per_period + 1)
+    kernel[[0, -1]] = 0.5  # trapezoidal weights over exactly one period
+    kernel /= kernel.sum()
+    averaged = {"t": np.convolve(grid, kernel, mode="valid")}
+    for column in path.columns.drop("t"):
+        values = np.interp(grid, t, path[column].to_numpy())
+        averaged[column] = np.convolve(values, kernel, mode="valid")
+    return pd.DataFrame(averaged)
+
+
+def classify(trajectory, period):
+    """Outcome of a run, one of :data:`OUTCOMES` (rule in the module docstring)."""
+    if trajectory["status"].iloc[-1] == "contact":
+        return "contact"
+    averaged = beat_averaged_path(planar_path(trajectory), period)
+    if len(averaged) < 2:
+        return "undetermined"
+    h, t = averaged["h"].to_numpy(), averaged["t"].to_numpy()
+    recent = t >= t[-1] - SETTLE_BEATS * period
+    if h[-1] - h.min() > DEFLECTION_RISE and h[-1] > h[recent][0]:
+        return "deflected"
+    if t[-1] - t[0] >= SETTLE_BEATS * period and np.ptp(h[recent]) < STABLE_DRIFT and h[-1] < NEAR_WALL:
+        return "stable near wall"
+    return "undetermined"
+
+
+def contact_point(swimmer, row):
+    """Where the swimmer is closest to the wall at trajectory row ``row``.
+
+    Returns a dict: part ("body" or "flagellum"), gap (its height above the wall),
+    arclength (along the flagellum from the base, NaN on the body) and
+    distance_from_tip (flagellum length − arclength).
+    """
+    t, x0, orientation = trajectory_state(row)
+    mesh = lab_mesh(swimmer, t, x0, orientation)
+    lowest = int(np.argmin(mesh.vertices[:, 0]))
+    gap = float(mesh.vertices[lowest, 0])
+    length = swimmer.morphology.flagellum_length
+    if lowest < swimmer.n_body_vertices:
+        return {"part": "body", "gap": gap, "arclength": np.nan, "distance_from_tip": np.nan}
+    phase = swimmer.beat.phase(t)
+    point = orientation.T @ (mesh.vertices[lowest] - x0)
+    centreline = swimmer.centreline(phase)
+    nearest = int(np.argmin(np.linalg.norm(centreline - point, axis=1)))
+    arclength = min(swimmer.beat.arclength(centreline[nearest, 0], phase), length)
+    return {"part": "flagellum", "gap": gap, "arclength": arclength, "distance_from_tip": length - arclength}
+
+
+def run_swimmer(swimmer, beat, run):
+    """The swimmer of a run spec: the ``swimmer`` and ``beat`` config sections (dicts) with the
+    run's ``mode`` and, where given, its ``body_length`` (at the swimmer's aspect ratio),
+    ``aspect_ratio`` (body length / diameter, at its length) and ``body_volume_factor``."""
+    cell = VirtualPromastigote.from_config(swimmer, {**beat, "mode": run["mode"]})
+    morphology = cell.morphology
+    if "body_length" in run:
+        morphology = morphology.with_body_scaled(run["body_length"] / morphology.body_length)
+    if "aspect_ratio" in run:
+        morphology = Morphology(**{**morphology.as_dict(),
+                                   "body_diameter": morphology.body_length / run["aspect_ratio"]})
+    if "body_volume_factor" in run:
+        morphology = morphology.with_body_scaled(run["body_volume_factor"] ** (1.0 / 3.0))
+    return VirtualPromastigote(morphology, cell.beat)
+
+
+def simulate_run(cell, run, *, steps_per_beat):
+    """Simulate a run spec from (θ/π, h, tilt/π) for ``beats`` periods: a trajectory table.
+
+    The step is at most T/steps_per_beat and shrinks with the gap (StepControl); a
+    positive ``wall_force`` is the strength g of the repulsive force (range 0.02), zero
+    means none, and the run then stops at contact.
+    """
+    x0 = np.array([run["h"], 0.0, 0.0])
+    orientation = tilted_orientation(np.pi * run["theta_over_pi"], np.pi * run.get("tilt_over_pi", 0.0))
+    max_step = cell.period / steps_per_beat
+    control = StepControl(max_step=max_step, min_step=max_step / 1000.0)
+    force = WallForce(run["wall_force"]) if run["wall_force"] > 0 else None
+    return simulate(cell, x0=x0, orientation=orientation, duration=run["beats"] * cell.period,
+                    control=control, wall=True, wall_force=force)
+
+
+def swimmer_of(parameters):
+    """The swimmer that produced a trajectory, from the parameters in its provenance
+    (``swimmer``, ``beat`` and, for a run spec, ``run``)."""
+    if "run" in parameters:
+        return run_swimmer(parameters["swimmer"], parameters["beat"], parameters["run"])
+    return VirtualPromastigote.from_config(parameters["swimmer"], parameters["beat"])
+
+
+def run_summary(cell, trajectory):
+    """Outcome, end state and (for contact) the contact point of one run, as a dict.
+
+    End state: h, θ/π and tilt/π beat-averaged over the last period where the run is
+    longer than one, else the last row's.
+    """
+    path = planar_path(trajectory)
+    averaged = beat_averaged_path(path, cell.period)
+    end = (averaged if len(averaged) else path).iloc[-1]
+    summary = {"outcome": classify(trajectory, cell.period), "duration": float(path["t"].iloc[-1]),
+               "final_h": float(end["h"]), "final_theta_over_pi": float(end["theta"] / np.pi),
+               "final_tilt_over_pi": float(end["tilt"] / np.pi), "min_gap": float(trajectory["min_gap"].min())}
+    point = contact_point(cell, trajectory.iloc[-1])
+    if summary["outcome"] != "contact":
+        point = {"part": "", "gap": np.nan, "arclength": np.nan, "distance_from_tip": np.nan}
+    return {**summary, **{f"contact_{key}": value for key, value in point.items()}}
+
+
+def start_and_end_meshes(cell, trajectory):
+    """Lab-frame meshes (body, flagellum) at the first and the last row: two dicts."""
+    meshes = []
+    for index in (0, -1):
+        t, x0, orientation = trajectory_state(trajectory.iloc[index])
+        meshes.append({"body": cell.body.transformed(orientation, x0),
+                       "flagellum": cell.flagellum(cell.beat.phase(t)).transformed(orientation, x0)})
+    return meshes

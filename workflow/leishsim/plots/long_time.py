@@ -1,0 +1,89 @@
+"""Long-time trajectories (Fig. 8), beat-plane alignment and the sweeps of Appendix C."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
+
+from leishsim.plots.virtual_promastigote import STYLE  # noqa: E402
+
+SECONDS_PER_TIME_UNIT = 0.1
+
+
+def _draw_mesh(ax, parts, alpha):
+    for part, mesh in parts.items():
+        triangles = mesh.vertices[mesh.faces][:, :, [1, 0]]  # x̂2 across, x̂1 (height) up
+        ax.add_collection(PolyCollection(triangles, linewidths=0.1, alpha=alpha, **STYLE.get(part, {})))
+
+
+def plot_long_time(runs):
+    """One panel per run: the wall (grey, below x̂1 = 0), the cell at the start (faint) and
+    at the end, and the beat-averaged path of the flagellar base x0 (black).
+
+    ``runs``: list of (title, (start meshes, end meshes), averaged path with x0_1, x0_2).
+    """
+    figure, axes = plt.subplots(len(runs), 1, figsize=(6.0, 2.4 * len(runs)), squeeze=False)
+    for ax, (title, (start, end), path) in zip(axes[:, 0], runs):
+        _draw_mesh(ax, start, alpha=0.3)
+        _draw_mesh(ax, end, alpha=1.0)
+        ax.plot(path["x0_2"], path["x0_1"], "k-", lw=1.0)
+        points = np.vstack([m.vertices[:, [1, 0]] for parts in (start, end) for m in parts.values()])
+        low, high = points.min(axis=0) - 0.2, points.max(axis=0) + 0.2
+        ax.axhspan(min(low[1], -0.1), 0.0, color="0.8", lw=0)
+        ax.set_xlim(low[0], high[0])
+        ax.set_ylim(min(low[1], -0.1), high[1])
+        ax.set_aspect("equal")
+        ax.set_xlabel(r"$\hat{x}_2$ (10 µm)")
+        ax.set_ylabel(r"$\hat{x}_1$ (10 µm)")
+        ax.set_title(title, fontsize=9)
+    figure.tight_layout()
+    return figure
+
+
+def plot_alignment(series):
+    """Beat-plane tilt away from the wall normal, degrees, against time in seconds.
+
+    ``series``: list of (label, path with t and tilt in radians).
+    """
+    figure, ax = plt.subplots(figsize=(4.8, 3.2))
+    for label, path in series:
+        ax.plot(path["t"] * SECONDS_PER_TIME_UNIT, np.degrees(path["tilt"]), label=label)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("beat-plane tilt (°)")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7, frameon=False)
+    figure.tight_layout()
+    return figure
+
+
+def plot_sweep_paths(members, *, title):
+    """Beat-averaged paths in the (θ/π, h) plane, start red, ends blue; ``members``: list of
+    (label, averaged path with theta and h)."""
+    figure, ax = plt.subplots(figsize=(4.8, 3.6))
+    for label, path in members:
+        ax.plot(path["theta"] / np.pi, path["h"], lw=1.0, label=label)
+        ax.plot(path["theta"].iloc[-1] / np.pi, path["h"].iloc[-1], "o", color="tab:blue", ms=3)
+    if members:
+        start = members[0][1].iloc[0]
+        ax.plot(start["theta"] / np.pi, start["h"], "o", color="tab:red", ms=5)
+    ax.set_xlabel(r"$\theta/\pi$")
+    ax.set_ylabel(r"$h$ (10 µm)")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, frameon=False)
+    figure.tight_layout()
+    return figure
+
+
+def plot_sweep_angles(members, *, title):
+    """θ/π against time in seconds; ``members``: list of (label, path with t and theta)."""
+    figure, ax = plt.subplots(figsize=(4.8, 3.2))
+    for label, path in members:
+        ax.plot(path["t"] * SECONDS_PER_TIME_UNIT, path["theta"] / np.pi, lw=1.0, label=label)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(r"$\theta/\pi$")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, frameon=False)
+    figure.tight_layout()
+    return figure

@@ -1,0 +1,44 @@
+# Morphology and wall-force sweeps (issue 7: Appendix C, Fig. C.1), one job per value.
+
+
+wildcard_constraints:
+    sweep=SWEEP_PATTERN,
+    member=r"\d{3}",
+
+
+rule sweep_member:
+    input:
+        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/long_time.py"),
+    output:
+        "results/sweeps/{sweep}/{member}.parquet",
+    params:
+        swimmer=config["swimmer"],
+        beat=config["beat"],
+        run=lambda wildcards: sweep_run(wildcards.sweep, wildcards.member),
+        steps_per_beat=config["long_time"]["steps_per_beat"],
+    threads: 1
+    log:
+        "results/logs/sweeps/{sweep}/{member}.log",
+    benchmark:
+        "results/benchmarks/sweeps/{sweep}/{member}.tsv"
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/long_time_run.py"
+
+
+rule sweep_figure:
+    input:
+        members=lambda wildcards: sweep_members(wildcards.sweep),
+        sources=package_sources("plots/long_time.py", "analysis/long_time.py"),
+    output:
+        "results/figures/sweep_{sweep}.pdf",
+    params:
+        parameter=lambda wildcards: SWEEPS[wildcards.sweep]["parameter"],
+        plot=lambda wildcards: SWEEPS[wildcards.sweep]["plot"],
+    log:
+        "results/logs/sweeps/{sweep}_figure.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/sweep_figure.py"

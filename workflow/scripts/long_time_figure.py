@@ -1,0 +1,18 @@
+"""Draw Fig. 8: the cell at the start and the end of long runs, with the beat-averaged path."""
+
+from leishsim.analysis.long_time import beat_averaged_path, planar_path, run_summary, start_and_end_meshes, swimmer_of
+from leishsim.io import read_table
+from leishsim.plots.long_time import plot_long_time
+from leishsim.runtime import snakemake_job
+
+with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
+    runs = []
+    for name, path in zip(snakemake.params.names, snakemake.input.runs):
+        trajectory, provenance = read_table(path)
+        cell = swimmer_of(provenance["parameters"])
+        outcome = run_summary(cell, trajectory)["outcome"]
+        title = f"{name} ({cell.beat.mode}, g = {provenance['parameters']['run']['wall_force']:g}): {outcome}"
+        runs.append((title, start_and_end_meshes(cell, trajectory),
+                     beat_averaged_path(planar_path(trajectory), cell.period)))
+    plot_long_time(runs).savefig(snakemake.output[0], metadata={"Creator": None, "Producer": None,
+                                                                "CreationDate": None})

@@ -1,0 +1,14 @@
+"""Simulate one long-time run (or sweep value) near the wall."""
+
+from leishsim.analysis.long_time import run_swimmer, simulate_run
+from leishsim.io import write_table
+from leishsim.runtime import snakemake_job
+
+with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
+    params = snakemake.params
+    cell = run_swimmer(params.swimmer, params.beat, params.run)
+    trajectory = simulate_run(cell, params.run, steps_per_beat=params.steps_per_beat)
+    print(trajectory[["t", "x0_1", "x0_2", "min_gap", "step", "status"]].to_string())
+    write_table(trajectory, snakemake.output[0], parameters={"swimmer": params.swimmer, "beat": params.beat,
+                                                             "run": params.run,
+                                                             "steps_per_beat": params.steps_per_beat})

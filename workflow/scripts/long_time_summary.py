@@ -1,0 +1,20 @@
+"""Tabulate every long-time run and sweep value: outcome, end state, contact point."""
+
+from pathlib import Path
+
+import pandas as pd
+
+from leishsim.analysis.long_time import run_summary, swimmer_of
+from leishsim.io import read_table
+from leishsim.runtime import snakemake_job
+
+with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
+    rows = []
+    for path in [*snakemake.input.runs, *snakemake.input.sweeps]:
+        trajectory, provenance = read_table(path)
+        parameters = provenance["parameters"]
+        name = Path(path).stem if "sweeps" not in Path(path).parts else f"{Path(path).parent.name}/{Path(path).stem}"
+        rows.append({"run": name, **parameters["run"], **run_summary(swimmer_of(parameters), trajectory)})
+    table = pd.DataFrame(rows)
+    print(table.to_string())
+    table.to_csv(snakemake.output[0], index=False, float_format="%.6g")
