@@ -5,8 +5,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from leishsim.analysis.long_time import (beat_averaged_path, classify, contact_point, planar_path, run_swimmer,
+from leishsim.analysis.long_time import (beat_averaged_path, classify, contact_point, planar_path, run_summary,
                                          start_and_end_meshes)
+from leishsim.analysis.runs import run_swimmer
 from leishsim.analysis.phase_plane import contact_height
 from leishsim.swimmer import Morphology, VirtualPromastigote
 from leishsim.swimmer.frames import beat_plane_tilt, planar_orientation, tilted_orientation
@@ -87,3 +88,16 @@ def test_run_swimmer_applies_the_morphology_keys():
     assert stubby.beat.mode == "pusher" and stubby.morphology.body_diameter == pytest.approx(0.55)
     small = run_swimmer(base, {}, {"mode": "puller", "body_volume_factor": 0.01}).morphology
     assert small.body_length * small.body_diameter**2 == pytest.approx(0.01 * 1.1 * 0.35**2)
+
+
+def test_run_summary_reports_the_contact_point_only_for_contact():
+    theta = 0.2 * np.pi
+    edge = contact_height(CELL, theta, n_phases=64)
+    t = np.linspace(0, 2 * PERIOD, 50)
+    approach = table(t, edge + 0.2 - 0.1 * t, np.full_like(t, theta), status="contact")
+    summary = run_summary(CELL, approach)
+    assert summary["outcome"] == "contact" and summary["contact_part"] == "flagellum"
+    assert summary["final_theta_over_pi"] == pytest.approx(0.2, abs=1e-12)
+    t = np.linspace(0, 6 * PERIOD, 100)
+    away = run_summary(CELL, table(t, 0.6 + 0.1 * t, np.full_like(t, np.pi / 2)))
+    assert away["outcome"] == "deflected" and away["contact_part"] == "" and np.isnan(away["contact_gap"])

@@ -8,7 +8,7 @@ wildcard_constraints:
 
 rule sweep_member:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/long_time.py"),
+        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/runs.py"),
     output:
         "results/sweeps/{sweep}/{member}.parquet",
     params:
@@ -30,7 +30,7 @@ rule sweep_member:
 rule sweep_figure:
     input:
         members=lambda wildcards: sweep_members(wildcards.sweep),
-        sources=package_sources("plots/long_time.py", "analysis/long_time.py"),
+        sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
     output:
         "results/figures/sweep_{sweep}.pdf",
     params:

@@ -48,7 +48,7 @@ wildcard_constraints:
 
 rule long_time_run:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/long_time.py"),
+        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/runs.py"),
     output:
         "results/trajectories/{run}.parquet",
     params:
@@ -87,7 +87,7 @@ rule long_time_movie:
 rule long_time_figure:
     input:
         runs=long_time_runs(config["long_time"]["trajectory_figure"]),
-        sources=package_sources("plots/long_time.py", "analysis/long_time.py"),
+        sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
     output:
         "results/figures/long_time_trajectory.pdf",
     params:
@@ -103,7 +103,7 @@ rule long_time_figure:
 rule beat_plane_alignment_figure:
     input:
         runs=long_time_runs(config["long_time"]["alignment_figure"]),
-        sources=package_sources("plots/long_time.py", "analysis/long_time.py"),
+        sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
     output:
         "results/figures/beat_plane_alignment.pdf",
     params:
@@ -120,7 +120,7 @@ rule long_time_summary:
     input:
         runs=long_time_runs(LONG_TIME_RUNS),
         sweeps=[member for sweep in SWEEPS for member in sweep_members(sweep)],
-        sources=package_sources("analysis/long_time.py"),
+        sources=package_sources("analysis/long_time.py", "analysis/runs.py"),
     output:
         "results/tables/long_time.csv",
     log:

@@ -1,6 +1,7 @@
 """Draw the beat-plane tilt against time for runs started with a tilted beat plane."""
 
-from leishsim.analysis.long_time import planar_path, swimmer_of
+from leishsim.analysis.long_time import planar_path
+from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.plots.long_time import plot_alignment
 from leishsim.runtime import snakemake_job

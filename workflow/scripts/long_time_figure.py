@@ -1,6 +1,7 @@
 """Draw Fig. 8: the cell at the start and the end of long runs, with the beat-averaged path."""
 
-from leishsim.analysis.long_time import beat_averaged_path, planar_path, run_summary, start_and_end_meshes, swimmer_of
+from leishsim.analysis.long_time import beat_averaged_path, planar_path, run_summary, start_and_end_meshes
+from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.plots.long_time import plot_long_time
 from leishsim.runtime import snakemake_job

@@ -1,6 +1,6 @@
 """Simulate one long-time run (or sweep value) near the wall."""
 
-from leishsim.analysis.long_time import run_swimmer, simulate_run
+from leishsim.analysis.runs import run_swimmer, simulate_run
 from leishsim.io import write_table
 from leishsim.runtime import snakemake_job
 

@@ -4,7 +4,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from leishsim.analysis.long_time import run_summary, swimmer_of
+from leishsim.analysis.long_time import run_summary
+from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.runtime import snakemake_job
 

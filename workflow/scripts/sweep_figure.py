@@ -1,6 +1,7 @@
 """Draw one sweep: smoothed (θ/π, h) paths, or θ/π against time, one curve per value."""
 
-from leishsim.analysis.long_time import beat_averaged_path, planar_path, swimmer_of
+from leishsim.analysis.long_time import beat_averaged_path, planar_path
+from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.plots.long_time import plot_sweep_angles, plot_sweep_paths
 from leishsim.runtime import snakemake_job

@@ -1,6 +1,6 @@
 """Render a trajectory as a movie of the beating swimmer (lab frame, beat plane)."""
 
-from leishsim.analysis.long_time import swimmer_of
+from leishsim.analysis.runs import swimmer_of
 from leishsim.dynamics.integrate import trajectory_state
 from leishsim.io import read_table
 from leishsim.plots.movie import render_frames, write_mp4

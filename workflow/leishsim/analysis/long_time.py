@@ -7,28 +7,29 @@ the cell axis projected on the lab x̂1x̂2 plane, and the tilt of the beat plan
 from the wall normal.
 
 Outcome of a run (:func:`classify`), from its beat-averaged height h̄(t) (a running
-mean over one beat period) over the last ``SETTLE_BEATS`` beats:
+mean over one beat period) and its mean rate of change r over the last ``SETTLE_BEATS``
+beats:
 
 - "contact": the run stopped because the swimmer reached the wall (status "contact");
-- "deflected": h̄ rose by more than ``DEFLECTION_RISE`` above its lowest value and is
-  still rising at the end;
-- "stable near wall": h̄ changed by less than ``STABLE_DRIFT`` over the last beats while
-  within ``NEAR_WALL`` of the wall;
+- "deflected": r > ``STABLE_RATE`` and h̄ ended more than ``DEFLECTION_RISE`` above its
+  lowest value;
+- "stable near wall": |r| ≤ ``STABLE_RATE`` over at least ``SETTLE_BEATS`` beats, with
+  h̄ below ``NEAR_WALL``;
 - "undetermined": none of these (a longer run is needed).
+
+``STABLE_RATE`` = 0.002 (0.2 µm/s) is 1.3 % of the free swimming speed.
 """
 
 import numpy as np
 import pandas as pd
 
-from leishsim.dynamics import StepControl, WallForce, simulate
 from leishsim.dynamics.integrate import trajectory_state
 from leishsim.dynamics.velocity import lab_mesh
-from leishsim.swimmer import Morphology, VirtualPromastigote
-from leishsim.swimmer.frames import beat_plane_tilt, planar_angle, tilted_orientation
+from leishsim.swimmer.frames import beat_plane_tilt, planar_angle
 
 SETTLE_BEATS = 3
-DEFLECTION_RISE = 0.1
-STABLE_DRIFT = 0.02
+DEFLECTION_RISE = 0.05
+STABLE_RATE = 0.002
 NEAR_WALL = 1.0
 OUTCOMES = ("contact", "deflected", "stable near wall", "undetermined")
 
@@ -76,9 +77,10 @@ def classify(trajectory, period):
         return "undetermined"
     h, t = averaged["h"].to_numpy(), averaged["t"].to_numpy()
     recent = t >= t[-1] - SETTLE_BEATS * period
-    if h[-1] - h.min() > DEFLECTION_RISE and h[-1] > h[recent][0]:
+    rate = (h[-1] - h[recent][0]) / max(t[-1] - t[recent][0], 1e-300)
+    if rate > STABLE_RATE and h[-1] - h.min() > DEFLECTION_RISE:
         return "deflected"
-    if t[-1] - t[0] >= SETTLE_BEATS * period and np.ptp(h[recent]) < STABLE_DRIFT and h[-1] < NEAR_WALL:
+    if t[-1] - t[0] >= SETTLE_BEATS * period and abs(rate) <= STABLE_RATE and h[-1] < NEAR_WALL:
         return "stable near wall"
     return "undetermined"
 
@@ -103,46 +105,6 @@ def contact_point(swimmer, row):
     nearest = int(np.argmin(np.linalg.norm(centreline - point, axis=1)))
     arclength = min(swimmer.beat.arclength(centreline[nearest, 0], phase), length)
     return {"part": "flagellum", "gap": gap, "arclength": arclength, "distance_from_tip": length - arclength}
-
-
-def run_swimmer(swimmer, beat, run):
-    """The swimmer of a run spec: the ``swimmer`` and ``beat`` config sections (dicts) with the
-    run's ``mode`` and, where given, its ``body_length`` (at the swimmer's aspect ratio),
-    ``aspect_ratio`` (body length / diameter, at its length) and ``body_volume_factor``."""
-    cell = VirtualPromastigote.from_config(swimmer, {**beat, "mode": run["mode"]})
-    morphology = cell.morphology
-    if "body_length" in run:
-        morphology = morphology.with_body_scaled(run["body_length"] / morphology.body_length)
-    if "aspect_ratio" in run:
-        morphology = Morphology(**{**morphology.as_dict(),
-                                   "body_diameter": morphology.body_length / run["aspect_ratio"]})
-    if "body_volume_factor" in run:
-        morphology = morphology.with_body_scaled(run["body_volume_factor"] ** (1.0 / 3.0))
-    return VirtualPromastigote(morphology, cell.beat)
-
-
-def simulate_run(cell, run, *, steps_per_beat):
-    """Simulate a run spec from (θ/π, h, tilt/π) for ``beats`` periods: a trajectory table.
-
-    The step is at most T/steps_per_beat and shrinks with the gap (StepControl); a
-    positive ``wall_force`` is the strength g of the repulsive force (range 0.02), zero
-    means none, and the run then stops at contact.
-    """
-    x0 = np.array([run["h"], 0.0, 0.0])
-    orientation = tilted_orientation(np.pi * run["theta_over_pi"], np.pi * run.get("tilt_over_pi", 0.0))
-    max_step = cell.period / steps_per_beat
-    control = StepControl(max_step=max_step, min_step=max_step / 1000.0)
-    force = WallForce(run["wall_force"]) if run["wall_force"] > 0 else None
-    return simulate(cell, x0=x0, orientation=orientation, duration=run["beats"] * cell.period,
-                    control=control, wall=True, wall_force=force)
-
-
-def swimmer_of(parameters):
-    """The swimmer that produced a trajectory, from the parameters in its provenance
-    (``swimmer``, ``beat`` and, for a run spec, ``run``)."""
-    if "run" in parameters:
-        return run_swimmer(parameters["swimmer"], parameters["beat"], parameters["run"])
-    return VirtualPromastigote.from_config(parameters["swimmer"], parameters["beat"])
 
 
 def run_summary(cell, trajectory):
