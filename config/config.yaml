@@ -98,22 +98,22 @@ sweeps:
   body_length_repulsive:
     parameter: body_length
     values: [0.7, 0.9, 1.1, 1.3, 1.5, 1.7]
-    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 10000.0}
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 60, wall_force: 10000.0}
     plot: path
   body_length_passive:
     parameter: body_length
     values: [0.7, 0.9, 1.1, 1.3, 1.5, 1.7]
-    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 0.0}
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 60, wall_force: 0.0}
     plot: angle
   aspect_ratio:
     parameter: aspect_ratio
     values: [2.0, 3.0, 4.0, 5.0]
-    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 10000.0}
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 60, wall_force: 10000.0}
     plot: path
   wall_force:
     parameter: wall_force
     values: [1000.0, 3000.0, 10000.0, 30000.0]
-    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 30, wall_force: 10000.0}
+    run: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 60, wall_force: 10000.0}
     plot: path
 
 video:
