@@ -41,3 +41,14 @@ def test_pusher_shape_is_the_puller_shape_at_reversed_time():
 def test_invalid_beat_is_refused(field, value):
     with pytest.raises(ValueError, match=field):
         Beat(**{field: value})
+
+
+def test_shape_and_tip_do_not_depend_on_how_many_beats_have_passed():
+    """The shape is 2π-periodic in φ; after 100 beats Newton still converges and the
+    centreline agrees with the first beat's to the round-off of the phase."""
+    beat = Beat(mode="pusher")
+    phase = 0.7
+    later = phase - 2 * np.pi * 100
+    xi = np.linspace(0, beat.parameter_at(1.3, phase), 50)
+    assert beat.parameter_at(1.3, later) == pytest.approx(beat.parameter_at(1.3, phase), abs=1e-12)
+    assert np.allclose(beat.shape(xi, later), beat.shape(xi, phase), rtol=0, atol=1e-12)

@@ -28,6 +28,12 @@ _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(16)
 _NEWTON_ITERATIONS = 50
 
 
+def reduced_phase(phase):
+    """φ reduced to [−π, π]: the shape is 2π-periodic in φ, and sin(kξ + φ) of a phase of
+    many beats carries a round-off of ε|φ| that would stall Newton's iteration."""
+    return math.remainder(float(phase), 2.0 * math.pi)
+
+
 @dataclass(frozen=True)
 class Beat:
     """Amplitude, wavelength, frequency and direction of the flagellar wave."""
@@ -65,6 +71,7 @@ class Beat:
 
     def shape(self, xi, phase):
         """Centreline points (…, 3) at parameters ξ (…) for the phase φ."""
+        phase = reduced_phase(phase)
         xi = np.asarray(xi, dtype=float)
         x2 = self.amplitude * (np.sin(self.wavenumber * xi + phase) - math.sin(phase))
         return np.stack([xi, x2, np.zeros_like(xi)], axis=-1)
@@ -76,6 +83,7 @@ class Beat:
 
     def arclength(self, xi, phase):
         """s(ξ, φ) for a scalar ξ ≥ 0, by composite Gauss–Legendre quadrature."""
+        phase = reduced_phase(phase)
         edges = np.linspace(0.0, float(xi), _PANELS + 1)
         half = 0.5 * np.diff(edges)
         nodes = (edges[:-1] + half)[:, None] + half[:, None] * _NODES
@@ -83,6 +91,7 @@ class Beat:
 
     def parameter_at(self, arclength, phase):
         """ξ with s(ξ, φ) = ``arclength``, by Newton's method to round-off (|Δξ| ≤ 4 ε ξ)."""
+        phase = reduced_phase(phase)
         xi = float(arclength)  # s ≥ ξ, so Newton from above converges monotonically
         for _ in range(_NEWTON_ITERATIONS):
             step = (self.arclength(xi, phase) - arclength) / float(self._speed(xi, phase))
