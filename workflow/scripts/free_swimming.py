@@ -15,4 +15,4 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
                           control=StepControl.fixed(cell.period / run["steps_per_beat"]), wall=False)
     print(trajectory[["t", "x0_1", "x0_2", "x0_3", "status"]].to_string())
     write_table(trajectory, snakemake.output[0], parameters={"swimmer": params.swimmer, "beat": params.beat,
-                                                             "run": run})
+                                                             "free_swimming": run})
