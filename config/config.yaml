@@ -81,7 +81,7 @@ phase_planes:
 long_time:
   steps_per_beat: 20
   runs:
-    puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.4, beats: 40, wall_force: 10000.0}
+    puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.25, beats: 40, wall_force: 10000.0}
     pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.4, beats: 80, wall_force: 10000.0}
     collision: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 40, wall_force: 0.0}
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.6, beats: 30, wall_force: 0.0}
