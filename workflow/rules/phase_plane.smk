@@ -67,7 +67,7 @@ rule phase_plane_figure:
         field=rules.phase_plane.output[0],
         trajectories=rules.phase_portrait.output.trajectories,
         fixed_points=rules.phase_portrait.output.fixed_points,
-        sources=package_sources("plots/phase_plane.py"),
+        sources=package_sources("plots/phase_plane.py", "analysis/phase_portrait.py"),
     output:
         "results/figures/phase_plane_{plane}.pdf",
     params:

@@ -24,7 +24,8 @@ rule free_swimming:
 rule free_swimming_movie:
     input:
         trajectory=rules.free_swimming.output[0],
-        sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py"),
+        sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
+                                "analysis/runs.py"),
     output:
         "results/movies/free_swimming.mp4",
     params:
@@ -70,7 +71,8 @@ rule long_time_run:
 rule long_time_movie:
     input:
         trajectory=rules.long_time_run.output[0],
-        sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py"),
+        sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
+                                "analysis/runs.py"),
     output:
         "results/movies/{run}.mp4",
     params:

@@ -1,7 +1,7 @@
 """Render a trajectory as a movie of the beating swimmer (lab frame, beat plane)."""
 
+from leishsim.analysis.long_time import lab_parts
 from leishsim.analysis.runs import swimmer_of
-from leishsim.dynamics.integrate import trajectory_state
 from leishsim.io import read_table
 from leishsim.plots.movie import render_frames, write_mp4
 from leishsim.runtime import snakemake_job
@@ -10,12 +10,8 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params
     trajectory, provenance = read_table(snakemake.input.trajectory)
     cell = swimmer_of(provenance["parameters"])
-    meshes, paths = [], []
-    for k, (_, row) in enumerate(trajectory.iterrows()):
-        t, x0, orientation = trajectory_state(row)
-        body = cell.body.transformed(orientation, x0)
-        flagellum = cell.flagellum(cell.beat.phase(t)).transformed(orientation, x0)
-        meshes.append({"body": body, "flagellum": flagellum})
-        paths.append(trajectory[["x0_1", "x0_2"]].to_numpy()[: k + 1])
+    positions = trajectory[["x0_1", "x0_2"]].to_numpy()
+    meshes = [lab_parts(cell, row) for _, row in trajectory.iterrows()]
+    paths = [positions[: k + 1] for k in range(len(trajectory))]
     frames = render_frames(meshes, paths, wall=params.wall)
     write_mp4(frames, snakemake.output[0], fps=params.fps)

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 from numba import njit
 
+from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import merge
 from leishsim.stokes.assembly import element_geometry, element_point
 from leishsim.stokes.quadrature import triangle_rule
@@ -171,7 +172,7 @@ def drag_difference_table(settings, *, morphology=None, quadrature=None):
     for part, h, theta_over_pi, length in cases:
         scaled = morphology.with_body_scaled(length / morphology.body_length)
         mesh = straight_cell(h, np.pi * theta_over_pi, scaled)
-        gap = min(mesh.vertices[:, 0].min(), mesh.edge_midpoints[:, :, 0].min())
+        gap = minimum_gap(mesh)
         value = np.nan
         if gap > 0:
             value = drag_difference(h, np.pi * theta_over_pi, body_length=length, morphology=morphology,

@@ -119,17 +119,19 @@ def run_summary(cell, trajectory):
     summary = {"outcome": classify(trajectory, cell.period), "duration": float(path["t"].iloc[-1]),
                "final_h": float(end["h"]), "final_theta_over_pi": float(end["theta"] / np.pi),
                "final_tilt_over_pi": float(end["tilt"] / np.pi), "min_gap": float(trajectory["min_gap"].min())}
-    point = contact_point(cell, trajectory.iloc[-1])
-    if summary["outcome"] != "contact":
-        point = {"part": "", "gap": np.nan, "arclength": np.nan, "distance_from_tip": np.nan}
+    point = {"part": "", "gap": np.nan, "arclength": np.nan, "distance_from_tip": np.nan}
+    if summary["outcome"] == "contact":
+        point = contact_point(cell, trajectory.iloc[-1])
     return {**summary, **{f"contact_{key}": value for key, value in point.items()}}
 
 
+def lab_parts(cell, row):
+    """The body and flagellum meshes of a trajectory row in the lab frame: a dict part -> mesh."""
+    t, x0, orientation = trajectory_state(row)
+    return {"body": cell.body.transformed(orientation, x0),
+            "flagellum": cell.flagellum(cell.beat.phase(t)).transformed(orientation, x0)}
+
+
 def start_and_end_meshes(cell, trajectory):
-    """Lab-frame meshes (body, flagellum) at the first and the last row: two dicts."""
-    meshes = []
-    for index in (0, -1):
-        t, x0, orientation = trajectory_state(trajectory.iloc[index])
-        meshes.append({"body": cell.body.transformed(orientation, x0),
-                       "flagellum": cell.flagellum(cell.beat.phase(t)).transformed(orientation, x0)})
-    return meshes
+    """:func:`lab_parts` at the first and the last row."""
+    return [lab_parts(cell, trajectory.iloc[index]) for index in (0, -1)]

@@ -36,15 +36,15 @@ def phase_times(swimmer, n_phases):
     return np.arange(n_phases) * (swimmer.period / n_phases)
 
 
-def contact_height(swimmer, theta, *, n_phases, contact_gap=0.0):
-    """Smallest h at which every one of n equally spaced phases keeps a gap ≥ ``contact_gap``.
+def contact_height(swimmer, theta, *, n_phases):
+    """Smallest h at which none of n equally spaced phases reaches the wall.
 
     The gap of the frozen configuration is h + min over phases and surface points of
     x̂1·(Q y_cell), so the boundary of the masked region is this h for every θ.
     """
     orientation = planar_orientation(theta)
     lowest = min(minimum_gap(lab_mesh(swimmer, t, np.zeros(3), orientation)) for t in phase_times(swimmer, n_phases))
-    return contact_gap - lowest
+    return -lowest
 
 
 def phase_velocities(swimmer, h, theta, *, n_phases, quadrature=None):
@@ -83,10 +83,10 @@ def phase_plane_chunk(swimmer, h_values, theta, *, n_phases, contact_gap, quadra
     equally spaced phases (h below :func:`contact_height`) is masked (``masked`` True,
     velocities NaN) and not solved. Returns a DataFrame with :data:`COLUMNS`, one row per h.
     """
-    lowest = contact_height(swimmer, theta, n_phases=4 * n_phases)
+    edge = contact_height(swimmer, theta, n_phases=4 * n_phases)
     rows = []
     for h in np.asarray(h_values, dtype=float):
-        row = {"h": h, "theta": float(theta), "min_gap": h - lowest, "masked": bool(h - lowest < contact_gap),
+        row = {"h": h, "theta": float(theta), "min_gap": h - edge, "masked": bool(h - edge < contact_gap),
                "hdot": np.nan, "thetadot": np.nan, "hdot_error": np.nan, "thetadot_error": np.nan}
         if not row["masked"]:
             samples = phase_velocities(swimmer, h, theta, n_phases=n_phases, quadrature=quadrature)

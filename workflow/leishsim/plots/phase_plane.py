@@ -7,6 +7,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
+from leishsim.analysis.phase_portrait import PlanarField  # noqa: E402
+
 
 def _arrow(ax, path):
     """An arrowhead halfway along a trajectory (θ/π, h) in its direction of travel."""
@@ -26,15 +28,13 @@ def plot_phase_plane(frame, trajectories, fixed_points, *, title):
     ``trajectories`` (black, arrow halfway); grid points where |θ̇| is within its
     averaging-error estimate (grey dots); ``fixed_points`` (if any, white circles).
     """
-    grid = frame.sort_values(["h", "theta"])
-    h = np.unique(grid["h"])
-    theta = np.unique(grid["theta"]) / np.pi
-    shape = (len(h), len(theta))
-    hdot = np.ma.masked_invalid(grid["hdot"].to_numpy().reshape(shape))
-    thetadot = np.ma.masked_invalid(grid["thetadot"].to_numpy().reshape(shape))
+    field = PlanarField.from_frame(frame)
+    h, theta, edge = field.h, field.theta / np.pi, field.contact
+    hdot = np.ma.masked_invalid(field.hdot)
+    thetadot = np.ma.masked_invalid(field.thetadot)
     # θ̇ = 0 at θ = 0 and π by symmetry: not drawn as a nullcline
-    thetadot[:, np.sin(np.pi * theta) < 1e-9] = np.ma.masked
-    edge = (grid["h"] - grid["min_gap"]).to_numpy().reshape(shape)[0]
+    thetadot[:, np.sin(field.theta) < 1e-9] = np.ma.masked
+    grid = frame
 
     figure, ax = plt.subplots(figsize=(5.0, 4.0))
     ax.fill_between(theta, h[0], np.clip(edge, h[0], h[-1]), color="0.85", lw=0)
