@@ -82,13 +82,13 @@ long_time:
   steps_per_beat: 20
   runs:
     puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.25, beats: 40, wall_force: 10000.0}
-    pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.4, beats: 80, wall_force: 10000.0}
+    pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.4, beats: 160, wall_force: 10000.0}
     collision: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 40, wall_force: 0.0}
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.6, beats: 30, wall_force: 0.0}
     deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 40, wall_force: 0.0}
-    alignment_default: {mode: puller, theta_over_pi: 0.4, h: 0.8, tilt_over_pi: 0.1, beats: 40, wall_force: 10000.0}
-    alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.4, h: 0.8, tilt_over_pi: 0.1,
-                        beats: 40, wall_force: 10000.0}
+    alignment_default: {mode: puller, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1, beats: 60, wall_force: 10000.0}
+    alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1,
+                        beats: 60, wall_force: 10000.0}
   trajectory_figure: [puller_parallel, pusher_parallel]
   alignment_figure: [alignment_default, alignment_reduced]
   movies: [collision, deflection_passive, puller_parallel, pusher_parallel]
