@@ -91,6 +91,9 @@ long_time:
                         beats: 60, wall_force: 10000.0}
   trajectory_figure: [puller_parallel, pusher_parallel]
   alignment_figure: [alignment_default, alignment_reduced]
+  alignment_rates:
+    theta_over_pi: [0.3, 0.35, 0.4, 0.45, 0.5]
+    h: [0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.7, 2.0]
   movies: [collision, deflection_passive, puller_parallel, pusher_parallel]
   movie_fps: 20
 

@@ -102,9 +102,34 @@ rule long_time_figure:
         "../scripts/long_time_figure.py"
 
 
+rule beat_plane_tilt_rates:
+    input:
+        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/beat_plane.py",
+                                "analysis/phase_plane.py", "analysis/runs.py"),
+    output:
+        "results/trajectories/beat_plane_tilt_rates.parquet",
+    params:
+        swimmer=config["swimmer"],
+        beat=config["beat"],
+        runs={name: LONG_TIME_RUNS[name] for name in config["long_time"]["alignment_figure"]},
+        grid=config["long_time"]["alignment_rates"],
+        n_phases=config["phase_planes"]["n_phases"],
+        contact_gap=config["phase_planes"]["contact_gap"],
+    threads: 2
+    log:
+        "results/logs/trajectories/beat_plane_tilt_rates.log",
+    benchmark:
+        "results/benchmarks/trajectories/beat_plane_tilt_rates.tsv"
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/beat_plane_tilt_rates.py"
+
+
 rule beat_plane_alignment_figure:
     input:
         runs=long_time_runs(config["long_time"]["alignment_figure"]),
+        rates=rules.beat_plane_tilt_rates.output[0],
         sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
     output:
         "results/figures/beat_plane_alignment.pdf",

@@ -224,7 +224,7 @@ properties:
       points in results/tables/long_time.csv.
     type: object
     additionalProperties: false
-    required: [steps_per_beat, runs, trajectory_figure, alignment_figure, movies, movie_fps]
+    required: [steps_per_beat, runs, trajectory_figure, alignment_figure, alignment_rates, movies, movie_fps]
     properties:
       steps_per_beat:
         description: Largest Heun step as a fraction of the beat period (the step shrinks near the wall).
@@ -247,6 +247,22 @@ properties:
         type: array
         items: {type: string}
         minItems: 1
+      alignment_rates:
+        description: >
+          Grid of frozen configurations (θ/π × h) at which the beat-averaged tilt rate of each
+          alignment run's body is computed, at that run's tilt (results/trajectories/beat_plane_tilt_rates.parquet).
+        type: object
+        additionalProperties: false
+        required: [theta_over_pi, h]
+        properties:
+          theta_over_pi:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+            minItems: 1
+          h:
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 1
       movies:
         description: Runs rendered as results/movies/<run>.mp4.
         type: array

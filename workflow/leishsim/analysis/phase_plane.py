@@ -24,7 +24,7 @@ import pandas as pd
 
 from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
 from leishsim.swimmer import VirtualPromastigote
-from leishsim.swimmer.frames import planar_configuration, planar_orientation
+from leishsim.swimmer.frames import planar_configuration, tilted_orientation
 
 COLUMNS = ("h", "theta", "min_gap", "masked", "hdot", "thetadot", "hdot_error", "thetadot_error")
 
@@ -36,13 +36,14 @@ def phase_times(swimmer, n_phases):
     return np.arange(n_phases) * (swimmer.period / n_phases)
 
 
-def contact_height(swimmer, theta, *, n_phases):
+def contact_height(swimmer, theta, *, n_phases, tilt=0.0):
     """Smallest h at which none of n equally spaced phases reaches the wall.
 
     The gap of the frozen configuration is h + min over phases and surface points of
-    x̂1·(Q y_cell), so the boundary of the masked region is this h for every θ.
+    x̂1·(Q y_cell), so the boundary of the masked region is this h for every θ (and
+    beat-plane ``tilt``, radians, of :func:`~leishsim.swimmer.frames.tilted_orientation`).
     """
-    orientation = planar_orientation(theta)
+    orientation = tilted_orientation(theta, tilt)
     lowest = min(minimum_gap(lab_mesh(swimmer, t, np.zeros(3), orientation)) for t in phase_times(swimmer, n_phases))
     return -lowest
 

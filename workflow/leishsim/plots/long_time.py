@@ -42,18 +42,39 @@ def plot_long_time(runs):
     return figure
 
 
-def plot_alignment(series):
-    """Beat-plane tilt away from the wall normal, degrees, against time in seconds.
+def plot_alignment(series, rates):
+    """(a) Beat-plane tilt away from the wall normal, degrees, against time in seconds, for
+    each run; (b) the beat-averaged tilt rate of each run's body, degrees per second,
+    against h at fixed θ (negative: turning toward the normal).
 
-    ``series``: list of (label, path with t and tilt in radians).
+    ``series``: list of (label, path with t and tilt in radians); ``rates``: table of
+    :func:`leishsim.analysis.beat_plane.tilt_rate_table` rows with ``run`` and ``label``
+    columns, in the order of ``series``.
     """
-    figure, ax = plt.subplots(figsize=(4.8, 3.2))
+    figure, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.4))
     for label, path in series:
-        ax.plot(path["t"] * SECONDS_PER_TIME_UNIT, np.degrees(path["tilt"]), label=label)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("beat-plane tilt (°)")
-    ax.set_ylim(bottom=0)
-    ax.legend(fontsize=7, frameon=False)
+        left.plot(path["t"] * SECONDS_PER_TIME_UNIT, np.degrees(path["tilt"]), label=label)
+    left.set_xlabel("time (s)")
+    left.set_ylabel("beat-plane tilt (°)")
+    left.set_ylim(bottom=0)
+    left.legend(fontsize=7, frameon=False)
+    left.set_title("(a) long-time runs", fontsize=9)
+    angles = sorted(rates["theta"].unique())
+    colours = plt.cm.viridis(np.linspace(0.0, 0.9, len(angles)))
+    for style, (run, body) in zip(["-", "--", ":", "-."], rates.groupby("run", sort=False)):
+        for colour, theta in zip(colours, angles):
+            line = body[body["theta"] == theta].sort_values("h")
+            ax_label = rf"$\theta = {theta / np.pi:.3g}\pi$" if style == "-" else None
+            right.plot(line["h"], np.degrees(line["tilt_rate"]) / SECONDS_PER_TIME_UNIT, style, color=colour,
+                       marker=".", ms=3, lw=1.0, label=ax_label)
+        right.plot([], [], style, color="0.3", label=body["label"].iloc[0])
+    right.axhline(0.0, color="0.5", lw=0.5)
+    right.set_xlabel(r"$h$ (10 µm)")
+    right.set_ylabel("beat-averaged tilt rate (°/s)")
+    right.set_yscale("symlog", linthresh=0.1)
+    right.legend(fontsize=6, frameon=False, ncol=2)
+    right.set_title(f"(b) frozen configurations, tilt {np.degrees(rates['tilt'].iloc[0]):.3g}° about the axis",
+                    fontsize=9)
     figure.tight_layout()
     return figure
 
