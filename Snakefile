@@ -12,6 +12,9 @@ configfile: "config/config.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/validation.smk"
@@ -20,6 +23,7 @@ include: "workflow/rules/phase_plane.smk"
 include: "workflow/rules/trajectories.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/video.smk"
+include: "workflow/rules/paper.smk"
 
 
 rule all:
@@ -42,4 +46,5 @@ rule all:
         rules.model_beat_figure.output,
         rules.tracking_accuracy.output,
         rules.user_videos_table.output if config["videos"] else [],
+        rules.manuscript.output if HAVE_TEX else [],
     default_target: True

@@ -89,9 +89,14 @@ long_time:
     alignment_default: {mode: puller, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1, beats: 60, wall_force: 10000.0}
     alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1,
                         beats: 60, wall_force: 10000.0}
+    alignment_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1, beats: 60,
+                                wall_force: 0.0}
+    alignment_reduced_passive: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.35, h: 1.4,
+                                tilt_over_pi: 0.1, beats: 60, wall_force: 0.0}
   trajectory_figure: [puller_parallel, pusher_parallel]
-  alignment_figure: [alignment_default, alignment_reduced]
+  alignment_figure: [alignment_default, alignment_reduced, alignment_default_passive, alignment_reduced_passive]
   alignment_rates:
+    runs: [alignment_default, alignment_reduced]
     theta_over_pi: [0.3, 0.35, 0.4, 0.45, 0.5]
     h: [0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.7, 2.0]
   movies: [collision, deflection_passive, puller_parallel, pusher_parallel]

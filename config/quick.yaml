@@ -65,6 +65,10 @@ long_time:
     alignment_default: {mode: puller, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1, beats: 1, wall_force: 10000.0}
     alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1,
                         beats: 1, wall_force: 10000.0}
+    alignment_default_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1, beats: 1,
+                                wall_force: 0.0}
+    alignment_reduced_passive: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.5, h: 0.8,
+                                tilt_over_pi: 0.1, beats: 1, wall_force: 0.0}
   alignment_rates:
     theta_over_pi: [0.35, 0.5]
     h: [0.8, 1.4]

@@ -5,8 +5,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from leishsim.analysis.long_time import (beat_averaged_path, classify, contact_point, planar_path, run_summary,
-                                         start_and_end_meshes)
+from leishsim.analysis.long_time import (beat_averaged_path, classify, contact_point, long_time_table_latex,
+                                         planar_path, run_summary, start_and_end_meshes)
 from leishsim.analysis.runs import run_swimmer
 from leishsim.analysis.phase_plane import contact_height
 from leishsim.swimmer import Morphology, VirtualPromastigote
@@ -101,3 +101,16 @@ def test_run_summary_reports_the_contact_point_only_for_contact():
     t = np.linspace(0, 6 * PERIOD, 100)
     away = run_summary(CELL, table(t, 0.6 + 0.1 * t, np.full_like(t, np.pi / 2)))
     assert away["outcome"] == "deflected" and away["contact_part"] == "" and np.isnan(away["contact_gap"])
+
+
+def test_run_table_names_the_contact_only_for_contact_and_marks_no_force():
+    rows = pd.DataFrame([
+        {"run": "collision", "theta_over_pi": 0.35, "h": 1.4, "wall_force": 0.0, "beats": 40,
+         "outcome": "contact", "final_theta_over_pi": 0.341, "final_h": 0.62, "contact_part": "flagellum",
+         "contact_distance_from_tip": 0.0051},
+        {"run": "puller_parallel", "theta_over_pi": 0.5, "h": 0.25, "wall_force": 1e4, "beats": 40,
+         "outcome": "deflected", "final_theta_over_pi": 0.579, "final_h": 0.759, "contact_part": "",
+         "contact_distance_from_tip": np.nan}])
+    lines = long_time_table_latex(rows).splitlines()
+    assert lines[4] == r"collision & (0.35, 1.4) & — & 40 & contact & (0.341, 0.620) & flagellum, 0.005 from tip \\"
+    assert lines[5] == r"puller\_parallel & (0.5, 0.25) & 1e4 & 40 & deflected & (0.579, 0.759) &  \\"

@@ -33,3 +33,11 @@ def test_conda_twin_names_the_same_pins():
     pip_section = next(d["pip"] for d in environment["dependencies"] if isinstance(d, dict))
     assert pins_of(pip_section) == requirements
     assert "python=3.11" in environment["dependencies"]
+
+
+def test_debian_list_holds_the_tex_packages_the_manuscript_error_names():
+    from leishsim.manuscript import TEX_PACKAGES
+
+    listed = [line.strip() for line in (REPO / "envs" / "debian.txt").read_text().splitlines()
+              if line.strip() and not line.startswith("#")]
+    assert set(TEX_PACKAGES) <= set(listed)

@@ -2,20 +2,17 @@
 a second dry run with nothing to do, config validation before any job, and the linter."""
 
 import os
-import shutil
-import subprocess
-import sys
+import re
 
 import cv2
 import pandas as pd
 import pytest
 import yaml
 
-from conftest import REPO
+from conftest import REPO, missing_tools, snakemake
 
 pytestmark = pytest.mark.workflow
 
-COPIED = ["Snakefile", "config", "envs", "workflow"]
 PRODUCTS = ["results/figures/virtual_promastigote.png", "results/tables/solver_validation.csv",
             "results/figures/solver_convergence.png", "results/trajectories/free_swimming.parquet",
             "results/movies/free_swimming.mp4", "results/figures/video_frames.png",
@@ -26,32 +23,12 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/tables/solver_v
             *(f"results/figures/phase_plane_{plane}.pdf"
               for plane in ("puller", "puller_zoom", "pusher", "reduced_puller", "reduced_pusher")),
             "results/figures/long_time_trajectory.pdf", "results/figures/beat_plane_alignment.pdf",
-            "results/tables/long_time.csv", "results/trajectories/beat_plane_tilt_rates.parquet",
+            "results/tables/long_time.csv", "results/tables/long_time.tex",
+            "results/trajectories/beat_plane_tilt_rates.parquet", "results/paper/values.tex",
             *(f"results/movies/{run}.mp4" for run in ("collision", "deflection_passive", "puller_parallel",
                                                       "pusher_parallel")),
             *(f"results/figures/sweep_{sweep}.pdf"
               for sweep in ("body_length_repulsive", "body_length_passive", "aspect_ratio", "wall_force"))]
-
-
-def snakemake(*arguments, cwd):
-    return subprocess.run([sys.executable, "-m", "snakemake", *arguments], cwd=cwd,
-                          capture_output=True, text=True, timeout=3600)
-
-
-@pytest.fixture(scope="module")
-def quick_run(tmp_path_factory):
-    """A copy of the workflow after ``snakemake all --cores 2 --configfile config/quick.yaml``
-    (``--configfile`` takes several files, so the target goes first)."""
-    root = tmp_path_factory.mktemp("workflow")
-    for name in COPIED:
-        source = REPO / name
-        if source.is_dir():
-            shutil.copytree(source, root / name, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
-        else:
-            shutil.copy2(source, root / name)
-    run = snakemake("all", "--cores", "2", "--configfile", "config/quick.yaml", cwd=root)
-    assert run.returncode == 0, run.stderr[-4000:]
-    return root
 
 
 def test_quick_config_builds_every_product(quick_run):
@@ -60,6 +37,33 @@ def test_quick_config_builds_every_product(quick_run):
         assert path.is_file() and path.stat().st_size > 0, product
     for log in (quick_run / "results" / "logs").glob("*.log"):
         assert "Traceback" not in log.read_text(), log.name
+
+
+def test_paper_reads_its_numbers_from_the_results(quick_run):
+    """The values file holds the tables' cells; with TeX Live, `all` typesets the note with
+    every figure (a page count well above the text's own)."""
+    values = (quick_run / "results/paper/values.tex").read_text()
+    assert r"\lsv@def{long_time/collision/outcome}{contact}" in values
+    assert r"\lsv@def{config/swimmer/flagellum_bands}{11}" in values
+    pdf = quick_run / "results/paper/ms.pdf"
+    if missing_tools("latexmk", "pdflatex"):
+        assert not pdf.exists()
+        return
+    log = (quick_run / "results/paper/ms.log").read_text(errors="replace")  # pdflatex's last pass
+    pages = re.findall(r"Output written on \S*ms\.pdf \((\d+) pages", log)
+    assert pdf.is_file() and pages and int(pages[-1]) >= 5
+    assert "undefined" not in log.lower(), "a reference or citation is undefined"
+
+
+def test_report_groups_every_figure_and_table_by_section(quick_run):
+    run = snakemake("--report", "results/report.html", "--configfile", "config/quick.yaml", cwd=quick_run)
+    assert run.returncode == 0, run.stderr[-4000:]
+    html = (quick_run / "results/report.html").read_text()
+    for section in ("Methods: videomicroscopy", "Results: swimming without a surface force",
+                    "Appendix C: effects of body morphology"):
+        assert section in html
+    for product in ("phase_plane_pusher.pdf", "drag_difference.csv", "sweep_wall_force.pdf", "long_time.csv"):
+        assert product in html
 
 
 def test_pusher_plane_is_the_reversed_puller_plane(quick_run):

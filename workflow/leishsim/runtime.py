@@ -2,6 +2,7 @@
 
 import contextlib
 import logging
+import sys
 import traceback
 
 
@@ -21,7 +22,7 @@ def snakemake_job(smk):
 
     Sends logging, stdout and stderr to the job's first log file, sets the thread
     count from ``smk.threads``, and logs the traceback of any error before Snakemake
-    reports the job as failed.
+    reports the job as failed; the error's message also goes to the terminal.
     """
     with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
         logging.basicConfig(stream=log, level=logging.INFO, force=True,
@@ -30,6 +31,7 @@ def snakemake_job(smk):
         logging.getLogger("leishsim").info("rule %s, %d thread(s)", smk.rule, smk.threads)
         try:
             yield
-        except BaseException:
+        except BaseException as error:
             traceback.print_exc(file=log)
+            print(f"leishsim, rule {smk.rule}: {type(error).__name__}: {error}", file=sys.__stderr__)
             raise

@@ -29,6 +29,15 @@ def package_sources(*parts):
     return [str(f.relative_to(REPOSITORY)) for f in files]
 
 
+
+# Report categories (snakemake --report): the study's sections, in its order.
+METHODS_VIDEO = "1. Methods: videomicroscopy and flagellar kinematics (Figs. 1, 4)"
+METHODS_SWIMMER = "2. Methods: the virtual promastigote and the numerical scheme (Fig. 2)"
+RESULTS_ALIGNMENT = "3. Results: beat-plane alignment and tip-first contact (§3.2-3.3, Table 1)"
+RESULTS_NO_FORCE = "4. Results: swimming without a surface force (§3.4, Figs. 6, 7)"
+RESULTS_FORCE = "5. Results: repulsive surface forces (§3.5, Fig. 8, Movies 2-5)"
+APPENDIX_MORPHOLOGY = "6. Appendix C: effects of body morphology (Fig. C.1)"
+
 # The video products (video.smk): the synthetic population's cells per imaging condition,
 # and the users' own videos from the config.
 USER_VIDEOS = {video["name"]: video for video in config["videos"]}
@@ -86,5 +95,13 @@ def sweep_members(sweep):
     return [f"results/sweeps/{sweep}/{k:03d}.parquet" for k in range(len(SWEEPS[sweep]["values"]))]
 
 
+def long_time_specs(names):
+    """{name: run spec} of the named runs; a name long_time.runs lacks is a config error."""
+    unknown = [name for name in names if name not in LONG_TIME_RUNS]
+    if unknown:
+        raise ValueError(f"config long_time names runs that long_time.runs does not define: {unknown}")
+    return {name: LONG_TIME_RUNS[name] for name in names}
+
+
 def long_time_runs(names):
-    return [f"results/trajectories/{name}.parquet" for name in names]
+    return [f"results/trajectories/{name}.parquet" for name in long_time_specs(names)]

@@ -25,7 +25,11 @@ rule drag_difference_table:
         rules.drag_difference.output[0],
         sources=package_sources("analysis/drag.py"),
     output:
-        csv="results/tables/drag_difference.csv",
+        csv=report(
+            "results/tables/drag_difference.csv",
+            caption="../report/drag_difference.rst",
+            category=RESULTS_ALIGNMENT,
+        ),
         tex="results/tables/drag_difference.tex",
     log:
         "results/logs/drag_difference_table.log",

@@ -69,7 +69,12 @@ rule phase_plane_figure:
         fixed_points=rules.phase_portrait.output.fixed_points,
         sources=package_sources("plots/phase_plane.py", "analysis/phase_portrait.py"),
     output:
-        "results/figures/phase_plane_{plane}.pdf",
+        report(
+            "results/figures/phase_plane_{plane}.pdf",
+            caption="../report/phase_plane.rst",
+            category=RESULTS_NO_FORCE,
+            labels={"plane": "{plane}"},
+        ),
     params:
         title=lambda wildcards: PHASE_PLANES[wildcards.plane]["title"],
     log:
@@ -87,7 +92,11 @@ rule phase_plane_summary:
         fixed_points=expand(rules.phase_portrait.output.fixed_points, plane=PHASE_PLANES),
         sources=package_sources("analysis/phase_portrait.py"),
     output:
-        "results/tables/phase_planes.csv",
+        report(
+            "results/tables/phase_planes.csv",
+            caption="../report/phase_planes.rst",
+            category=RESULTS_NO_FORCE,
+        ),
     params:
         planes=list(PHASE_PLANES),
     log:

@@ -32,7 +32,12 @@ rule sweep_figure:
         members=lambda wildcards: sweep_members(wildcards.sweep),
         sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
     output:
-        "results/figures/sweep_{sweep}.pdf",
+        report(
+            "results/figures/sweep_{sweep}.pdf",
+            caption="../report/sweep.rst",
+            category=APPENDIX_MORPHOLOGY,
+            labels={"sweep": "{sweep}"},
+        ),
     params:
         parameter=lambda wildcards: SWEEPS[wildcards.sweep]["parameter"],
         plot=lambda wildcards: SWEEPS[wildcards.sweep]["plot"],

@@ -21,7 +21,11 @@ rule virtual_promastigote_figure:
         mesh=rules.virtual_promastigote_mesh.output[0],
         sources=package_sources("plots/virtual_promastigote.py"),
     output:
-        "results/figures/virtual_promastigote.png",
+        report(
+            "results/figures/virtual_promastigote.png",
+            caption="../report/virtual_promastigote.rst",
+            category=METHODS_SWIMMER,
+        ),
     params:
         dpi=config["figures"]["dpi"],
     log:

@@ -27,7 +27,11 @@ rule free_swimming_movie:
         sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
                                 "analysis/runs.py"),
     output:
-        "results/movies/free_swimming.mp4",
+        report(
+            "results/movies/free_swimming.mp4",
+            caption="../report/free_swimming_movie.rst",
+            category=METHODS_SWIMMER,
+        ),
     params:
         fps=config["free_swimming"]["movie_fps"],
         wall=False,
@@ -74,7 +78,12 @@ rule long_time_movie:
         sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
                                 "analysis/runs.py"),
     output:
-        "results/movies/{run}.mp4",
+        report(
+            "results/movies/{run}.mp4",
+            caption="../report/long_time_movie.rst",
+            category=RESULTS_FORCE,
+            labels={"run": "{run}"},
+        ),
     params:
         fps=config["long_time"]["movie_fps"],
         wall=True,
@@ -91,7 +100,11 @@ rule long_time_figure:
         runs=long_time_runs(config["long_time"]["trajectory_figure"]),
         sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
     output:
-        "results/figures/long_time_trajectory.pdf",
+        report(
+            "results/figures/long_time_trajectory.pdf",
+            caption="../report/long_time_trajectory.rst",
+            category=RESULTS_FORCE,
+        ),
     params:
         names=config["long_time"]["trajectory_figure"],
     log:
@@ -111,8 +124,8 @@ rule beat_plane_tilt_rates:
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
-        runs={name: LONG_TIME_RUNS[name] for name in config["long_time"]["alignment_figure"]},
-        grid=config["long_time"]["alignment_rates"],
+        runs=long_time_specs(config["long_time"]["alignment_rates"]["runs"]),
+        grid={key: config["long_time"]["alignment_rates"][key] for key in ("theta_over_pi", "h")},
         n_phases=config["phase_planes"]["n_phases"],
         contact_gap=config["phase_planes"]["contact_gap"],
     threads: 2
@@ -132,7 +145,11 @@ rule beat_plane_alignment_figure:
         rates=rules.beat_plane_tilt_rates.output[0],
         sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
     output:
-        "results/figures/beat_plane_alignment.pdf",
+        report(
+            "results/figures/beat_plane_alignment.pdf",
+            caption="../report/beat_plane_alignment.rst",
+            category=RESULTS_ALIGNMENT,
+        ),
     params:
         names=config["long_time"]["alignment_figure"],
     log:
@@ -149,7 +166,12 @@ rule long_time_summary:
         sweeps=[member for sweep in SWEEPS for member in sweep_members(sweep)],
         sources=package_sources("analysis/long_time.py", "analysis/runs.py"),
     output:
-        "results/tables/long_time.csv",
+        csv=report(
+            "results/tables/long_time.csv",
+            caption="../report/long_time.rst",
+            category=RESULTS_FORCE,
+        ),
+        tex="results/tables/long_time.tex",
     log:
         "results/logs/trajectories/long_time_summary.log",
     conda:

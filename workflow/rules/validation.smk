@@ -42,7 +42,11 @@ rule solver_validation_table:
     input:
         rules.solver_validation.output[0],
     output:
-        "results/tables/solver_validation.csv",
+        report(
+            "results/tables/solver_validation.csv",
+            caption="../report/solver_validation.rst",
+            category=METHODS_SWIMMER,
+        ),
     log:
         "results/logs/solver_validation_table.log",
     conda:
@@ -56,7 +60,11 @@ rule solver_convergence_figure:
         rules.solver_convergence.output[0],
         sources=package_sources("plots/convergence.py", "analysis/solver_validation.py"),
     output:
-        "results/figures/solver_convergence.png",
+        report(
+            "results/figures/solver_convergence.png",
+            caption="../report/solver_convergence.rst",
+            category=METHODS_SWIMMER,
+        ),
     params:
         dpi=config["figures"]["dpi"],
     log:

@@ -1,6 +1,6 @@
 # From microscopy video to beat parameters (issue 5): synthetic populations with ground
 # truth, one job per video for synthesis and for tracking, and the study's Fig. 1 and
-# Fig. 3 (beat-parameter table, Fourier spectrum, model beat against the data).
+# Fig. 4 (beat-parameter table, Fourier spectrum, model beat against the data).
 
 rule synthesise_video:
     input:
@@ -61,7 +61,11 @@ rule user_videos_table:
     input:
         [f"results/tracking/user/{name}_beat.parquet" for name in USER_VIDEOS],
     output:
-        "results/tables/user_videos.csv",
+        report(
+            "results/tables/user_videos.csv",
+            caption="../report/user_videos.rst",
+            category=METHODS_VIDEO,
+        ),
     params:
         videos=config["videos"],
     log:
@@ -76,7 +80,11 @@ rule beat_parameters_table:
     input:
         tracked("default"),
     output:
-        csv="results/tables/beat_parameters.csv",
+        csv=report(
+            "results/tables/beat_parameters.csv",
+            caption="../report/beat_parameters.rst",
+            category=METHODS_VIDEO,
+        ),
         tex="results/tables/beat_parameters.tex",
     log:
         "results/logs/beat_parameters_table.log",
@@ -92,7 +100,11 @@ rule tracking_accuracy:
         truth=[path for condition in config["video"]["conditions"] for path in truths(condition)],
         sources=package_sources("video/summary.py"),
     output:
-        "results/tables/tracking_accuracy.csv",
+        report(
+            "results/tables/tracking_accuracy.csv",
+            caption="../report/tracking_accuracy.rst",
+            category=METHODS_VIDEO,
+        ),
     log:
         "results/logs/tracking_accuracy.log",
     conda:
@@ -107,7 +119,11 @@ rule fourier_spectrum_figure:
         beat=f"{SAMPLE_CELL}_beat.parquet",
         sources=package_sources("plots/beat.py"),
     output:
-        "results/figures/fourier_spectrum.png",
+        report(
+            "results/figures/fourier_spectrum.png",
+            caption="../report/fourier_spectrum.rst",
+            category=METHODS_VIDEO,
+        ),
     params:
         dpi=config["figures"]["dpi"],
     log:
@@ -124,7 +140,11 @@ rule model_beat_figure:
         beat=f"{SAMPLE_CELL}_beat.parquet",
         sources=package_sources("plots/beat.py"),
     output:
-        "results/figures/model_beat_vs_data.png",
+        report(
+            "results/figures/model_beat_vs_data.png",
+            caption="../report/model_beat.rst",
+            category=METHODS_VIDEO,
+        ),
     params:
         dpi=config["figures"]["dpi"],
     log:
@@ -140,7 +160,11 @@ rule video_frames_figure:
         confined=["results/videos/default/cell_000.avi", "results/videos/default/cell_001.avi"],
         sources=package_sources("plots/beat.py", "video/synth.py"),
     output:
-        "results/figures/video_frames.png",
+        report(
+            "results/figures/video_frames.png",
+            caption="../report/video_frames.rst",
+            category=METHODS_VIDEO,
+        ),
     params:
         video=config["video"],
         dpi=config["figures"]["dpi"],

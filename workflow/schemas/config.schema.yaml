@@ -250,11 +250,16 @@ properties:
       alignment_rates:
         description: >
           Grid of frozen configurations (θ/π × h) at which the beat-averaged tilt rate of each
-          alignment run's body is computed, at that run's tilt (results/trajectories/beat_plane_tilt_rates.parquet).
+          listed run's body is computed, at that run's tilt (results/trajectories/beat_plane_tilt_rates.parquet).
         type: object
         additionalProperties: false
-        required: [theta_over_pi, h]
+        required: [runs, theta_over_pi, h]
         properties:
+          runs:
+            description: Runs whose body and start tilt are used (bodies differ between them).
+            type: array
+            items: {type: string}
+            minItems: 1
           theta_over_pi:
             type: array
             items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
@@ -300,7 +305,7 @@ properties:
   video:
     description: >
       Synthetic microscopy with ground truth (Walker et al. 2019, §2.1–2.2, §3.1): the cell
-      population, its imaging conditions and the tracking products (Fig. 1, Fig. 3).
+      population, its imaging conditions and the tracking products (Fig. 1, Fig. 4).
     type: object
     additionalProperties: false
     required: [seed, population, degraded_population, conditions, bulk_montage_frames]

@@ -1,4 +1,4 @@
-"""The population's beat parameters, mean ± SD (the study's Fig. 3a), as CSV and LaTeX."""
+"""The population's beat parameters, mean ± SD (the study's Fig. 4a), as CSV and LaTeX."""
 
 import pandas as pd
 

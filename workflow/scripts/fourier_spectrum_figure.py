@@ -1,4 +1,4 @@
-"""Fig. 3b: the temporal Fourier power spectrum along the flagellum of a sample cell."""
+"""Fig. 4b: the temporal Fourier power spectrum along the flagellum of a sample cell."""
 
 from leishsim.io import read_table
 from leishsim.plots.beat import plot_fourier_spectrum

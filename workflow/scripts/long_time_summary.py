@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from leishsim.analysis.long_time import run_summary
+from leishsim.analysis.long_time import long_time_table_latex, run_summary
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.runtime import snakemake_job
@@ -18,4 +18,5 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
         rows.append({"run": name, **parameters["run"], **run_summary(swimmer_of(parameters), trajectory)})
     table = pd.DataFrame(rows)
     print(table.to_string())
-    table.to_csv(snakemake.output[0], index=False, float_format="%.6g")
+    table.to_csv(snakemake.output.csv, index=False, float_format="%.6g")
+    Path(snakemake.output.tex).write_text(long_time_table_latex(table))

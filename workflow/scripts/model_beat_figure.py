@@ -1,4 +1,4 @@
-"""Fig. 3c: the extracted waveform of a sample cell against the fitted single-sine beat."""
+"""Fig. 4c: the extracted waveform of a sample cell against the fitted single-sine beat."""
 
 from leishsim.io import read_table
 from leishsim.plots.beat import plot_model_beat

@@ -23,7 +23,7 @@ from leishsim.analysis.phase_plane import averaging_error, contact_height, phase
 from leishsim.dynamics.velocity import instantaneous_velocity
 from leishsim.swimmer.frames import tilted_orientation
 
-COLUMNS = ("theta", "h", "tilt", "min_gap", "masked", "tilt_rate", "tilt_rate_error")
+COLUMNS = ("theta", "theta_over_pi", "h", "tilt", "min_gap", "masked", "tilt_rate", "tilt_rate_error")
 
 
 def tilt_rate(orientation, angular_velocity):
@@ -61,7 +61,7 @@ def tilt_rate_table(swimmer, theta_values, h_values, tilt, *, n_phases, contact_
     for theta in np.asarray(theta_values, dtype=float):
         edge = contact_height(swimmer, theta, n_phases=4 * n_phases, tilt=tilt)
         for h in np.asarray(h_values, dtype=float):
-            row = {"theta": theta, "h": h, "tilt": float(tilt), "min_gap": h - edge,
+            row = {"theta": theta, "theta_over_pi": theta / np.pi, "h": h, "tilt": float(tilt), "min_gap": h - edge,
                    "masked": bool(h - edge < contact_gap), "tilt_rate": np.nan, "tilt_rate_error": np.nan}
             if not row["masked"]:
                 samples = phase_tilt_rates(swimmer, h, theta, tilt, n_phases=n_phases, quadrature=quadrature)

@@ -111,12 +111,13 @@ def run_summary(cell, trajectory):
     """Outcome, end state and (for contact) the contact point of one run, as a dict.
 
     End state: h, θ/π and tilt/π beat-averaged over the last period where the run is
-    longer than one, else the last row's.
+    longer than one, else the last row's; the initial tilt is the first row's.
     """
     path = planar_path(trajectory)
     averaged = beat_averaged_path(path, cell.period)
     end = (averaged if len(averaged) else path).iloc[-1]
     summary = {"outcome": classify(trajectory, cell.period), "duration": float(path["t"].iloc[-1]),
+               "initial_tilt_over_pi": float(path["tilt"].iloc[0] / np.pi),
                "final_h": float(end["h"]), "final_theta_over_pi": float(end["theta"] / np.pi),
                "final_tilt_over_pi": float(end["tilt"] / np.pi), "min_gap": float(trajectory["min_gap"].min())}
     point = {"part": "", "gap": np.nan, "arclength": np.nan, "distance_from_tip": np.nan}
@@ -135,3 +136,28 @@ def lab_parts(cell, row):
 def start_and_end_meshes(cell, trajectory):
     """:func:`lab_parts` at the first and the last row."""
     return [lab_parts(cell, trajectory.iloc[index]) for index in (0, -1)]
+
+
+def long_time_table_latex(table):
+    """The runs of :func:`run_summary` rows (with their run specs) as a LaTeX tabular: start
+    (θ/π, h), wall-force strength g ("—": none), beats, outcome, beat-averaged end (θ/π, h)
+    and, for contact, the part touched and its distance from the flagellar tip."""
+
+    def contact(row):
+        if row["outcome"] != "contact":
+            return ""
+        if row["contact_part"] == "flagellum":
+            return f"flagellum, {row['contact_distance_from_tip']:.3f} from tip"
+        return str(row["contact_part"])
+
+    lines = [r"\begin{tabular}{lllllll}", r"\hline",
+             r"run & start $(\theta/\pi, h)$ & $g$ & beats & outcome & end $(\theta/\pi, h)$ & first contact \\",
+             r"\hline"]
+    for row in table.to_dict("records"):
+        force = f"{row['wall_force']:.0e}".replace("e+0", "e") if row["wall_force"] > 0 else "—"
+        name = str(row["run"]).replace("_", r"\_")
+        lines.append(f"{name} & ({row['theta_over_pi']:.3g}, {row['h']:.3g}) & {force} & {row['beats']:g} & "
+                     f"{row['outcome']} & ({row['final_theta_over_pi']:.3f}, {row['final_h']:.3f}) & "
+                     f"{contact(row)} \\\\")
+    lines += [r"\hline", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"

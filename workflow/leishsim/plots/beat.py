@@ -1,4 +1,4 @@
-"""Figures of the flagellar beat from video: frames (Fig. 1), spectrum and model (Fig. 3)."""
+"""Figures of the flagellar beat from video: frames (Fig. 1), spectrum and model (Fig. 4)."""
 
 import matplotlib
 
@@ -27,7 +27,7 @@ def plot_video_frames(confined, bulk_montage, *, um_per_px, bulk_um_per_px):
 
 
 def plot_fourier_spectrum(frequencies, arclengths, power, *, max_frequency=100.0):
-    """Fig. 3b: temporal power spectrum of x2 along the flagellum (arbitrary units)."""
+    """Fig. 4b: temporal power spectrum of x2 along the flagellum (arbitrary units)."""
     figure, ax = plt.subplots(figsize=(3.6, 2.8))
     shown = frequencies <= max_frequency
     mesh = ax.pcolormesh(arclengths, frequencies[shown], power[shown] / power.max(), shading="auto", cmap="magma")
@@ -39,7 +39,7 @@ def plot_fourier_spectrum(frequencies, arclengths, power, *, max_frequency=100.0
 
 
 def plot_model_beat(waveforms, fits, *, frames=4):
-    """Fig. 3c: extracted waveforms (dashed) against the fitted single sine (solid) at a
+    """Fig. 4c: extracted waveforms (dashed) against the fitted single sine (solid) at a
     few frames across a beat, each offset vertically."""
     figure, ax = plt.subplots(figsize=(3.6, 2.8))
     picks = np.linspace(0, len(waveforms) - 1, frames).astype(int)

@@ -1,6 +1,6 @@
 """Virtual cell populations drawn from the study's beat-parameter distributions.
 
-Walker et al. (2019), Fig. 3a, mean ± SD over the tracked promastigotes; each parameter is
+Walker et al. (2019), Fig. 4a, mean ± SD over the tracked promastigotes; each parameter is
 drawn independently from a normal truncated (by redrawing) to a physical range:
 
     frequency           31.4  ± 9.42  Hz   in [12, 60] Hz

@@ -11,7 +11,7 @@ FEATURES = [
     ("flagellum_length_um", "Flag. length", "µm"),
     ("body_length_um", "Body length", "µm"),
 ]
-#: the study's Fig. 3a lists widths taken from Wheeler et al. (2011), not measured
+#: the study's Fig. 4a lists widths taken from Wheeler et al. (2011), not measured
 LITERATURE_WIDTHS = [("Body width", 3.5, "µm"), ("Flagellum width", 0.3, "µm")]
 
 
@@ -23,7 +23,7 @@ def population_summary(beats):
 
 
 def summary_latex(summary):
-    """The Fig. 3a table as a LaTeX tabular: feature, mean ± SD (3 significant figures)."""
+    """The Fig. 4a table as a LaTeX tabular: feature, mean ± SD (3 significant figures)."""
     lines = [r"\begin{tabular}{ll}", r"\hline", r"Feature & Mean ($\pm$ S.D.)\\", r"\hline"]
     for row in summary.itertuples():
         unit = r"\si{\hertz}" if row.unit == "Hz" else r"\si{\um}"
