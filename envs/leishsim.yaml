@@ -16,3 +16,4 @@ dependencies:
       - matplotlib==3.11.2
       - opencv-python-headless==5.1.0.95
       - pytest==9.2.0
+      - snakemake-executor-plugin-slurm==2.8.0

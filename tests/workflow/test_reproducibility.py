@@ -3,13 +3,11 @@ core count, the jobs that an edit or a one-figure request triggers."""
 
 import json
 import os
-import re
-import shutil
 
 import numpy as np
 import pytest
 
-from conftest import COPIED, REPO, snakemake
+from conftest import copy_workflow, job_counts, snakemake
 from reference_values import REFERENCE, differences, key_numbers
 
 pytestmark = pytest.mark.workflow
@@ -17,22 +15,6 @@ pytestmark = pytest.mark.workflow
 #: Deterministic code on the same inputs; the slack covers another CPU's floating-point
 #: reassociation (SIMD width, thread count) amplified by the solves and time steps.
 RTOL, ATOL = 1e-6, 1e-9
-
-
-def job_counts(dry_run_output):
-    """{rule: job count} from the "Job stats" table of a dry run."""
-    table = dry_run_output.split("Job stats:")[1].split("total")[0]
-    return {name: int(count) for name, count in re.findall(r"^(\w+)\s+(\d+)\s*$", table, re.MULTILINE)}
-
-
-def copy_workflow(destination):
-    for name in COPIED:
-        source = REPO / name
-        if source.is_dir():
-            shutil.copytree(source, destination / name, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
-        else:
-            shutil.copy2(source, destination / name)
-    return destination
 
 
 def test_key_numbers_match_the_committed_reference(quick_run):

@@ -1,0 +1,25 @@
+# Run the workflow on a SLURM cluster through snakemake-executor-plugin-slurm (pinned in
+# envs/requirements.txt):
+#
+#   snakemake --profile config/profiles/slurm all
+#
+# Each job becomes one SLURM job (the phase-plane angles, long-time runs and sweep values
+# are independent jobs, so they run side by side). Set your partition and account below,
+# or on the command line: --default-resources slurm_partition=NAME slurm_account=NAME.
+# Clusters without job accounting (sacct) need --slurm-status-command squeue.
+executor: slurm
+jobs: 100
+latency-wait: 60
+printshellcmds: true
+default-resources:
+  runtime: 60          # minutes
+  mem_mb: 2000
+  # slurm_partition: compute
+  # slurm_account: my_project
+set-resources:
+  long_time_run:       # up to 160 beats of the paper's pusher run: ~30 min on one core
+    runtime: 240
+  sweep_member:
+    runtime: 120
+  track_video:
+    runtime: 30
