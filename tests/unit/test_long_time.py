@@ -114,3 +114,13 @@ def test_run_table_names_the_contact_only_for_contact_and_marks_no_force():
     lines = long_time_table_latex(rows).splitlines()
     assert lines[4] == r"collision & (0.35, 1.4) & — & 40 & contact & (0.341, 0.620) & flagellum, 0.005 from tip \\"
     assert lines[5] == r"puller\_parallel & (0.5, 0.25) & 1e4 & 40 & deflected & (0.579, 0.759) &  \\"
+
+
+def test_run_summary_finds_where_a_run_lingers_before_it_leaves():
+    """h dips to its lowest at t = 3T and rises after; a one-period mean of the parabola
+    0.05 (t − 3T)²/T² is the parabola plus 0.05/12 at the same time."""
+    t = np.linspace(0, 8 * PERIOD, 400)
+    h = 0.8 + 0.05 * ((t - 3 * PERIOD) / PERIOD) ** 2
+    summary = run_summary(CELL, table(t, h, np.full_like(t, np.pi / 2)))
+    assert summary["lowest_h_time"] == pytest.approx(3 * PERIOD, abs=2 * (t[1] - t[0]))
+    assert summary["lowest_h"] == pytest.approx(0.8 + 0.05 / 12, abs=1e-4)

@@ -111,13 +111,16 @@ def run_summary(cell, trajectory):
     """Outcome, end state and (for contact) the contact point of one run, as a dict.
 
     End state: h, θ/π and tilt/π beat-averaged over the last period where the run is
-    longer than one, else the last row's; the initial tilt is the first row's.
+    longer than one, else the last row's; the initial tilt is the first row's; the lowest
+    beat-averaged height and its time show whether a run lingers near the wall before it leaves.
     """
     path = planar_path(trajectory)
     averaged = beat_averaged_path(path, cell.period)
-    end = (averaged if len(averaged) else path).iloc[-1]
+    smooth = averaged if len(averaged) else path
+    end, lowest = smooth.iloc[-1], smooth.loc[smooth["h"].idxmin()]
     summary = {"outcome": classify(trajectory, cell.period), "duration": float(path["t"].iloc[-1]),
                "initial_tilt_over_pi": float(path["tilt"].iloc[0] / np.pi),
+               "lowest_h": float(lowest["h"]), "lowest_h_time": float(lowest["t"]),
                "final_h": float(end["h"]), "final_theta_over_pi": float(end["theta"] / np.pi),
                "final_tilt_over_pi": float(end["tilt"] / np.pi), "min_gap": float(trajectory["min_gap"].min())}
     point = {"part": "", "gap": np.nan, "arclength": np.nan, "distance_from_tip": np.nan}
