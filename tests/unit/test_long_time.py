@@ -53,15 +53,16 @@ def test_beat_average_removes_the_beat_and_keeps_the_drift():
     assert np.allclose(averaged["h"], 0.8 + 0.05 * averaged["t"], atol=1e-5)
 
 
-@pytest.mark.parametrize("h, status, outcome", [
-    (lambda t: 1.0 - 0.02 * t, "contact", "contact"),
-    (lambda t: 0.6 + 0.1 * t, "completed", "deflected"),
-    (lambda t: 0.45 + 0.001 * np.sin(2 * np.pi * t / PERIOD), "completed", "stable near wall"),
-    (lambda t: 0.6 - 0.05 * t, "completed", "undetermined"),
+@pytest.mark.parametrize("h, turn, status, outcome", [
+    (lambda t: 1.0 - 0.02 * t, 0.0, "contact", "contact"),
+    (lambda t: 0.6 + 0.1 * t, 0.0, "completed", "deflected"),
+    (lambda t: 0.45 + 0.001 * np.sin(2 * np.pi * t / PERIOD), 0.0, "completed", "stable near wall"),
+    (lambda t: 0.45 + 0.001 * np.sin(2 * np.pi * t / PERIOD), 0.013, "completed", "undetermined"),  # turning
+    (lambda t: 0.6 - 0.05 * t, 0.0, "completed", "undetermined"),
 ])
-def test_outcomes(h, status, outcome):
+def test_outcomes(h, turn, status, outcome):
     t = np.linspace(0, 8 * PERIOD, 400)
-    assert classify(table(t, h(t), np.full_like(t, np.pi / 2), status=status), PERIOD) == outcome
+    assert classify(table(t, h(t), np.pi / 2 - turn * t, status=status), PERIOD) == outcome
 
 
 def test_contact_point_is_the_flagellar_tip_head_on_and_the_body_facing_away():

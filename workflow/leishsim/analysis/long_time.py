@@ -6,18 +6,19 @@ Walker et al. (2019), §3.2, §3.5, Fig. 8 and Appendix C. A trajectory table of
 the cell axis projected on the lab x̂1x̂2 plane, and the tilt of the beat plane away
 from the wall normal.
 
-Outcome of a run (:func:`classify`), from its beat-averaged height h̄(t) (a running
-mean over one beat period) and its mean rate of change r over the last ``SETTLE_BEATS``
-beats:
+Outcome of a run (:func:`classify`), from its beat-averaged height h̄(t) and angle θ̄(t)
+(running means over one beat period) and their mean rates of change r and ω over the
+last ``SETTLE_BEATS`` beats:
 
 - "contact": the run stopped because the swimmer reached the wall (status "contact");
 - "deflected": r > ``STABLE_RATE`` and h̄ ended more than ``DEFLECTION_RISE`` above its
   lowest value;
-- "stable near wall": |r| ≤ ``STABLE_RATE`` over at least ``SETTLE_BEATS`` beats, with
-  h̄ below ``NEAR_WALL``;
+- "stable near wall": |r| ≤ ``STABLE_RATE`` and |ω| ≤ ``STABLE_TURN_RATE`` over at least
+  ``SETTLE_BEATS`` beats, with h̄ below ``NEAR_WALL`` (a cell still turning is not settled);
 - "undetermined": none of these (a longer run is needed).
 
-``STABLE_RATE`` = 0.002 (0.2 µm/s) is 1.3 % of the free swimming speed.
+``STABLE_RATE`` = 0.002 (0.2 µm/s) is 1.3 % of the free swimming speed;
+``STABLE_TURN_RATE`` = 0.005 rad per time unit (3° per second) turns θ by 0.01π in ten beats.
 """
 
 import numpy as np
@@ -30,6 +31,7 @@ from leishsim.swimmer.frames import beat_plane_tilt, planar_angle
 SETTLE_BEATS = 3
 DEFLECTION_RISE = 0.05
 STABLE_RATE = 0.002
+STABLE_TURN_RATE = 0.005
 NEAR_WALL = 1.0
 OUTCOMES = ("contact", "deflected", "stable near wall", "undetermined")
 
@@ -75,12 +77,14 @@ def classify(trajectory, period):
     averaged = beat_averaged_path(planar_path(trajectory), period)
     if len(averaged) < 2:
         return "undetermined"
-    h, t = averaged["h"].to_numpy(), averaged["t"].to_numpy()
+    h, theta, t = (averaged[column].to_numpy() for column in ("h", "theta", "t"))
     recent = t >= t[-1] - SETTLE_BEATS * period
-    rate = (h[-1] - h[recent][0]) / max(t[-1] - t[recent][0], 1e-300)
+    span = max(t[-1] - t[recent][0], 1e-300)
+    rate, turn_rate = (h[-1] - h[recent][0]) / span, (theta[-1] - theta[recent][0]) / span
     if rate > STABLE_RATE and h[-1] - h.min() > DEFLECTION_RISE:
         return "deflected"
-    if t[-1] - t[0] >= SETTLE_BEATS * period and abs(rate) <= STABLE_RATE and h[-1] < NEAR_WALL:
+    settled = abs(rate) <= STABLE_RATE and abs(turn_rate) <= STABLE_TURN_RATE
+    if t[-1] - t[0] >= SETTLE_BEATS * period and settled and h[-1] < NEAR_WALL:
         return "stable near wall"
     return "undetermined"
 
