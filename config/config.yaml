@@ -83,6 +83,7 @@ long_time:
   runs:
     puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.25, beats: 40, wall_force: 10000.0}
     pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.4, beats: 160, wall_force: 10000.0}
+    pusher_parallel_weak: {mode: pusher, theta_over_pi: 0.5, h: 0.4, beats: 80, wall_force: 100.0}
     collision: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 40, wall_force: 0.0}
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.6, beats: 30, wall_force: 0.0}
     deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 40, wall_force: 0.0}

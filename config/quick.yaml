@@ -59,6 +59,7 @@ long_time:
   runs:
     puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 10000.0}
     pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 10000.0}
+    pusher_parallel_weak: {mode: pusher, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 100.0}
     collision: {mode: puller, theta_over_pi: 0.2, h: 1.03, beats: 4, wall_force: 0.0}
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.1, beats: 1, wall_force: 0.0}
     deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 0.0}
