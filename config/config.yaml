@@ -87,6 +87,7 @@ long_time:
     collision: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 40, wall_force: 0.0}
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.6, beats: 30, wall_force: 0.0}
     deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 40, wall_force: 0.0}
+    deflection_tip_first: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 160, wall_force: 10000.0}
     alignment_default: {mode: puller, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1, beats: 60, wall_force: 10000.0}
     alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1,
                         beats: 60, wall_force: 10000.0}
@@ -94,7 +95,7 @@ long_time:
                                 wall_force: 0.0}
     alignment_reduced_passive: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.35, h: 1.4,
                                 tilt_over_pi: 0.1, beats: 60, wall_force: 0.0}
-  trajectory_figure: [puller_parallel, pusher_parallel]
+  trajectory_figure: [puller_parallel, deflection_tip_first, pusher_parallel]
   alignment_figure: [alignment_default, alignment_reduced, alignment_default_passive, alignment_reduced_passive]
   alignment_rates:
     runs: [alignment_default, alignment_reduced]

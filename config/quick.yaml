@@ -63,6 +63,7 @@ long_time:
     collision: {mode: puller, theta_over_pi: 0.2, h: 1.03, beats: 4, wall_force: 0.0}
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.1, beats: 1, wall_force: 0.0}
     deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 0.0}
+    deflection_tip_first: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 1, wall_force: 10000.0}
     alignment_default: {mode: puller, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1, beats: 1, wall_force: 10000.0}
     alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1,
                         beats: 1, wall_force: 10000.0}

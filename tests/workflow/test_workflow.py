@@ -92,7 +92,7 @@ def test_long_time_table_lists_every_run_with_an_outcome(quick_run):
     from leishsim.analysis.long_time import OUTCOMES
 
     table = pd.read_csv(quick_run / "results/tables/long_time.csv")
-    assert len(table) == 10 + 8  # the quick config's runs and sweep values
+    assert len(table) == 11 + 8  # the quick config's runs and sweep values
     assert table["outcome"].isin(OUTCOMES).all()
     collision = table.set_index("run").loc["collision"]
     assert collision["outcome"] == "contact" and collision["contact_part"] == "flagellum"
