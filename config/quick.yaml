@@ -97,6 +97,7 @@ validation:
   convergence_subdivisions: [1, 2, 3]
   tube_resolutions:
     - [6, 25, 1]
+    - [12, 49, 3]
 
 figures:
   dpi: 100

@@ -9,11 +9,12 @@ if not HAVE_TEX:
     print("leishsim: no latexmk/pdflatex, so `all` skips results/paper/ms.pdf "
           "(README.md: building the paper)", file=sys.stderr)
 
-# The tables whose cells the manuscript reads, with the columns that name their rows.
+# The tables whose cells the manuscript reads, with the columns that name their rows (the
+# solver's table lists the flagellum at each mesh of validation.tube_resolutions).
 PAPER_TABLES = {
     "beat": ("results/tables/beat_parameters.csv", ["column"]),
     "tracking": ("results/tables/tracking_accuracy.csv", ["condition", "feature"]),
-    "solver": ("results/tables/solver_validation.csv", ["case", "quantity"]),
+    "solver": ("results/tables/solver_validation.csv", ["case", "quantity", "elements"]),
     "drag": ("results/tables/drag_difference.csv", ["part", "h", "theta_over_pi", "body_length"]),
     "phase_planes": ("results/tables/phase_planes.csv", ["plane"]),
     "long_time": ("results/tables/long_time.csv", ["run"]),
