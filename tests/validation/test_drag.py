@@ -1,10 +1,13 @@
 """Drag on the halves of a translating body: the cut-surface integral against exact
-areas and Stokes's uniform traction, and Table 1's trends (Walker et al. 2019, §3.2)."""
+areas and Stokes's uniform traction, and Table 1's trends, omitted cells and values
+(Walker et al. 2019, §3.2 and Table 1)."""
 
 import numpy as np
 import pytest
 
-from leishsim.analysis.drag import drag_difference, drag_difference_table, half_drags, side_integral
+from leishsim.analysis.drag import (drag_difference, drag_difference_table, half_drags, published_comparison,
+                                    published_table, side_integral, straight_cell)
+from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import icosphere
 from leishsim.stokes.solve import SingleLayer, solve_dense
 from leishsim.swimmer import Morphology
@@ -63,3 +66,40 @@ def test_drag_difference_refuses_bad_configurations():
         half_drags(0.6, 0.2 * np.pi, morphology=COARSE)
     with pytest.raises(ValueError, match="no half faces the wall"):
         half_drags(2.0, 0.0, morphology=COARSE)
+
+
+def test_the_original_omits_exactly_the_cells_where_our_straight_cell_meets_the_wall():
+    """Table 1's "·" cells follow from the geometry alone (paper morphology, no solve)."""
+    cell = Morphology()
+    for row in published_table().itertuples():
+        scaled = cell.with_body_scaled(row.body_length / cell.body_length)
+        gap = minimum_gap(straight_cell(row.h, np.pi * row.theta_over_pi, scaled))
+        assert (gap <= 0) == np.isnan(row.published), row
+
+
+@pytest.mark.parametrize("h, theta_over_pi, body_length", [(0.6, 0.4, 1.1), (0.6, 0.5, 1.1), (0.6, 0.4, 0.11),
+                                                           (0.6, 0.4, 0.44), (0.6, 0.4, 0.77)])
+def test_paper_resolution_drag_difference_matches_the_original_table(h, theta_over_pi, body_length):
+    """The row nearest the wall at the paper's mesh, against Table 1 (one decimal). Stated
+    tolerance: 7 % for the two discretisations (the original's mesh and quadrature are not
+    ours) plus half the last published digit."""
+    published = published_table().query(
+        "h == @h and theta_over_pi == @theta_over_pi and body_length == @body_length")["published"]
+    ours = drag_difference(h, np.pi * theta_over_pi, body_length=body_length)
+    assert abs(ours - published.iloc[0]) <= 0.07 * published.iloc[0] + 0.05
+
+
+def test_comparison_counts_differences_and_omissions():
+    table = published_table().rename(columns={"published": "drag_difference"})
+    table["drag_difference"] *= 1.05
+    table.loc[(table["part"] == "angle") & (table["h"] == 1.2) & (table["theta_over_pi"] == 0.2),
+              "drag_difference"] = np.nan
+    table.loc[len(table)] = ("angle", 2.0, 0.5, 1.1, 1.0)  # a grid point the original lacks
+    table.loc[(table["part"] == "body length") & (table["body_length"] == 0.11), "drag_difference"] *= 0.9 / 1.05
+    comparison = published_comparison(table).set_index("part")
+    assert comparison.loc["angle", "cells"] == 11
+    assert comparison.loc["angle", "omitted_by_both"] == 4 and comparison.loc["angle", "omitted_by_one"] == 1
+    assert comparison.loc["angle", ["min_difference_percent", "max_difference_percent"]].tolist() == pytest.approx([5, 5])
+    assert comparison.loc["body length", "cells"] == 16 and comparison.loc["body length", "omitted_by_one"] == 0
+    assert comparison.loc["body length", "min_difference_percent"] == pytest.approx(-10)
+    assert comparison.loc["body length", "max_abs_difference_percent"] == pytest.approx(10)

@@ -19,7 +19,8 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/tables/solver_v
             "results/figures/fourier_spectrum.png", "results/figures/model_beat_vs_data.png",
             "results/tables/beat_parameters.csv", "results/tables/beat_parameters.tex",
             "results/tables/tracking_accuracy.csv", "results/tables/drag_difference.csv",
-            "results/tables/drag_difference.tex", "results/tables/phase_planes.csv",
+            "results/tables/drag_difference.tex", "results/tables/drag_difference_comparison.csv",
+            "results/tables/phase_planes.csv",
             *(f"results/figures/phase_plane_{plane}.pdf"
               for plane in ("puller", "puller_zoom", "pusher", "reduced_puller", "reduced_pusher")),
             "results/figures/long_time_trajectory.pdf", "results/figures/beat_plane_alignment.pdf",
@@ -86,6 +87,9 @@ def test_drag_table_marks_cells_through_the_wall(quick_run):
     assert through.any() and table.loc[through, "drag_difference"].isna().all()
     assert (table.loc[~through, "drag_difference"] > 0).all()
     assert r"$\cdot$" in (quick_run / "results/tables/drag_difference.tex").read_text()
+    assert table["published"].notna().sum() == 28  # the quick grid is the original's
+    comparison = pd.read_csv(quick_run / "results/tables/drag_difference_comparison.csv").set_index("part")
+    assert (comparison[["cells", "omitted_by_both", "omitted_by_one"]].sum(axis=1) == 16).all()
 
 
 def test_long_time_table_lists_every_run_with_an_outcome(quick_run):

@@ -30,6 +30,11 @@ rule drag_difference_table:
             caption="../report/drag_difference.rst",
             category=RESULTS_ALIGNMENT,
         ),
+        comparison=report(
+            "results/tables/drag_difference_comparison.csv",
+            caption="../report/drag_difference_comparison.rst",
+            category=RESULTS_ALIGNMENT,
+        ),
         tex="results/tables/drag_difference.tex",
     log:
         "results/logs/drag_difference_table.log",

@@ -16,6 +16,7 @@ PAPER_TABLES = {
     "tracking": ("results/tables/tracking_accuracy.csv", ["condition", "feature"]),
     "solver": ("results/tables/solver_validation.csv", ["case", "quantity", "elements"]),
     "drag": ("results/tables/drag_difference.csv", ["part", "h", "theta_over_pi", "body_length"]),
+    "drag_comparison": ("results/tables/drag_difference_comparison.csv", ["part"]),
     "phase_planes": ("results/tables/phase_planes.csv", ["plane"]),
     "long_time": ("results/tables/long_time.csv", ["run"]),
     "tilt_rates": ("results/trajectories/beat_plane_tilt_rates.parquet", ["run", "theta_over_pi", "h"]),

@@ -181,6 +181,59 @@ def drag_difference_table(settings, *, morphology=None, quadrature=None):
     return pd.DataFrame(rows, columns=list(TABLE_COLUMNS))
 
 
+#: Walker et al. (2019), Table 1, in per cent: for each h, the values at θ/π = 0.2, 0.3,
+#: 0.4, 0.5 (body length 1.1), then at body length 0.11, 0.44, 0.77, 1.1 (θ = 0.4π);
+#: None where the straight cell intersects the wall.
+PUBLISHED_TABLE_1 = {
+    0.6: (None, None, 11.0, 13.5, 2.8, 3.9, 6.9, 11.0),
+    0.8: (None, 8.7, 7.2, 8.3, 1.4, 2.2, 4.3, 7.2),
+    1.0: (None, 5.1, 5.1, 5.7, 0.9, 1.5, 3.0, 5.1),
+    1.2: (3.5, 3.9, 3.9, 4.1, 0.6, 1.1, 2.3, 3.9),
+}
+_KEYS = list(TABLE_COLUMNS[:4])
+COMPARISON_COLUMNS = ("part", "cells", "min_difference_percent", "max_difference_percent",
+                      "max_abs_difference_percent", "omitted_by_both", "omitted_by_one")
+
+
+def published_table():
+    """:data:`PUBLISHED_TABLE_1` as rows of ``_KEYS`` and ``published`` (NaN: omitted)."""
+    rows = []
+    for h, values in PUBLISHED_TABLE_1.items():
+        for theta_over_pi, value in zip((0.2, 0.3, 0.4, 0.5), values[:4]):
+            rows.append(("angle", h, theta_over_pi, 1.1, value))
+        for length, value in zip((0.11, 0.44, 0.77, 1.1), values[4:]):
+            rows.append(("body length", h, 0.4, length, value))
+    return pd.DataFrame(rows, columns=_KEYS + ["published"]).astype({"published": float})
+
+
+def with_published(table, how="left"):
+    """``table`` (:data:`TABLE_COLUMNS`) joined with :func:`published_table` (``how``:
+    "left" keeps every row, "inner" only the grid points the original has), adding
+    ``difference_from_published_percent`` = 100 (ours / published − 1). The grid
+    values are rounded to 6 decimals, as they come from the config and from literals."""
+    rounded = {key: table[key].round(6) for key in _KEYS[1:]}
+    out = table.assign(**rounded).merge(published_table(), on=_KEYS, how=how)
+    out["difference_from_published_percent"] = 100.0 * (out["drag_difference"] / out["published"] - 1.0)
+    return out
+
+
+def published_comparison(table):
+    """Our Table 1 against the original's, one row per part, over the grid points both
+    have (:data:`COMPARISON_COLUMNS`): ``cells`` with two values, the range
+    ``min/max_difference_percent`` of their difference and its largest magnitude
+    ``max_abs_difference_percent``; ``omitted_by_both`` and ``omitted_by_one``, the cells
+    where both or only one of the two find that the straight cell meets the wall."""
+    rows = []
+    for part, group in with_published(table, how="inner").groupby("part", sort=False):
+        ours, theirs = group["drag_difference"].isna(), group["published"].isna()
+        difference = group["difference_from_published_percent"].dropna()
+        rows.append({"part": part, "cells": len(difference),
+                     "min_difference_percent": difference.min(), "max_difference_percent": difference.max(),
+                     "max_abs_difference_percent": difference.abs().max(),
+                     "omitted_by_both": int((ours & theirs).sum()), "omitted_by_one": int((ours ^ theirs).sum())})
+    return pd.DataFrame(rows, columns=list(COMPARISON_COLUMNS))
+
+
 def drag_table_latex(table):
     """Table 1 as a LaTeX tabular: rows h; columns θ/π, then body length; "·" where the cell
     reaches the wall. Values in percent to one decimal."""
