@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from leishsim.analysis.long_time import (beat_averaged_path, classify, contact_point, long_time_table_latex,
-                                         planar_path, run_summary, start_and_end_meshes)
+                                         planar_path, run_summary, start_and_end_meshes, sweep_ends)
 from leishsim.analysis.runs import run_swimmer
 from leishsim.analysis.phase_plane import contact_height
 from leishsim.swimmer import Morphology, VirtualPromastigote
@@ -125,3 +125,24 @@ def test_run_summary_finds_where_a_run_lingers_before_it_leaves():
     summary = run_summary(CELL, table(t, h, np.full_like(t, np.pi / 2)))
     assert summary["lowest_h_time"] == pytest.approx(3 * PERIOD, abs=2 * (t[1] - t[0]))
     assert summary["lowest_h"] == pytest.approx(0.8 + 0.05 / 12, abs=1e-4)
+
+
+def test_sweep_ends_pick_the_smallest_and_largest_value_of_each_sweep():
+    table = pd.DataFrame({
+        "run": ["collision", "body/001", "body/000", "body/002", "force/000", "force/001"],
+        "theta_over_pi": 0.35, "h": 1.4,
+        "body_length": [np.nan, 1.7, 0.7, 1.1, np.nan, np.nan],
+        "wall_force": [0.0, 1e4, 1e4, 1e4, 3e4, 1e3],
+        "outcome": ["contact", "undetermined", "deflected", "undetermined", "undetermined", "contact"],
+        "duration": [5.0, 20.0, 20.0, 20.0, 20.0, 8.0],
+        "final_theta_over_pi": [0.3, 0.40, 0.50, 0.45, 0.44, 0.43],
+        "final_h": [0.7, 0.6, 0.4, 0.5, 0.51, 0.44]})
+    ends = sweep_ends(table, {"body": "body_length", "force": "wall_force"}).set_index(["sweep", "end"])
+    assert ends.loc[("body", "smallest"), "value"] == 0.7 and ends.loc[("body", "largest"), "value"] == 1.7
+    assert ends.loc[("body", "smallest"), "turn_over_pi"] == pytest.approx(0.15)
+    assert ends.loc[("body", "largest"), "rise"] == pytest.approx(-0.8)
+    assert ends.loc[("force", "smallest"), "outcome"] == "contact"
+    with pytest.raises(ValueError, match="no member of sweep 'shape'"):
+        sweep_ends(table, {"shape": "aspect_ratio"})
+    with pytest.raises(ValueError, match="with a column 'aspect_ratio'"):
+        sweep_ends(table, {"body": "aspect_ratio"})

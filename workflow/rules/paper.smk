@@ -19,6 +19,7 @@ PAPER_TABLES = {
     "drag_comparison": ("results/tables/drag_difference_comparison.csv", ["part"]),
     "phase_planes": ("results/tables/phase_planes.csv", ["plane"]),
     "long_time": ("results/tables/long_time.csv", ["run"]),
+    "sweep_ends": ("results/tables/sweep_ends.csv", ["sweep", "end"]),
     "tilt_rates": ("results/trajectories/beat_plane_tilt_rates.parquet", ["run", "theta_over_pi", "h"]),
 }
 PAPER_FIGURES = [

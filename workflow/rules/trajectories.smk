@@ -172,6 +172,13 @@ rule long_time_summary:
             category=RESULTS_FORCE,
         ),
         tex="results/tables/long_time.tex",
+        sweep_ends=report(
+            "results/tables/sweep_ends.csv",
+            caption="../report/sweep_ends.rst",
+            category=APPENDIX_MORPHOLOGY,
+        ),
+    params:
+        sweep_parameters={sweep: settings["parameter"] for sweep, settings in SWEEPS.items()},
     log:
         "results/logs/trajectories/long_time_summary.log",
     conda:

@@ -1,10 +1,11 @@
-"""Tabulate every long-time run and sweep value: outcome, end state, contact point."""
+"""Tabulate every long-time run and sweep value (outcome, end state, contact point), and the
+smallest and largest value of each sweep."""
 
 from pathlib import Path
 
 import pandas as pd
 
-from leishsim.analysis.long_time import long_time_table_latex, run_summary
+from leishsim.analysis.long_time import long_time_table_latex, run_summary, sweep_ends
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.runtime import snakemake_job
@@ -20,3 +21,5 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     print(table.to_string())
     table.to_csv(snakemake.output.csv, index=False, float_format="%.6g")
     Path(snakemake.output.tex).write_text(long_time_table_latex(table))
+    sweep_ends(table, snakemake.params.sweep_parameters).to_csv(snakemake.output.sweep_ends, index=False,
+                                                                float_format="%.6g")

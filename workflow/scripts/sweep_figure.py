@@ -1,4 +1,4 @@
-"""Draw one sweep: smoothed (θ/π, h) paths, or θ/π against time, one curve per value."""
+"""Draw one sweep: beat-averaged (θ/π, h) paths, or θ/π against time, one curve per value."""
 
 from leishsim.analysis.long_time import beat_averaged_path, planar_path
 from leishsim.analysis.runs import swimmer_of
@@ -14,8 +14,7 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
         run = provenance["parameters"]["run"]
         cell = swimmer_of(provenance["parameters"])
         planar = planar_path(trajectory)
-        members.append((f"{parameter} = {run[parameter]:g}",
-                        beat_averaged_path(planar, cell.period) if snakemake.params.plot == "path" else planar))
+        members.append((f"{parameter} = {run[parameter]:g}", planar, beat_averaged_path(planar, cell.period)))
     title = f"{snakemake.wildcards.sweep.replace('_', ' ')}"
     plot = plot_sweep_paths if snakemake.params.plot == "path" else plot_sweep_angles
     plot(members, title=title).savefig(snakemake.output[0], metadata={"Creator": None, "Producer": None,

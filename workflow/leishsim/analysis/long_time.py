@@ -168,3 +168,30 @@ def long_time_table_latex(table):
                      f"{contact(row)} \\\\")
     lines += [r"\hline", r"\end{tabular}"]
     return "\n".join(lines) + "\n"
+
+
+SWEEP_END_COLUMNS = ("sweep", "end", "parameter", "value", "outcome", "duration", "final_theta_over_pi",
+                     "final_h", "turn_over_pi", "rise")
+
+
+def sweep_ends(table, parameters):
+    """The smallest and largest value of each sweep (Appendix C), from the run table.
+
+    ``table``: :func:`run_summary` rows with their run specs, sweep members named
+    "sweep/000", … and carrying the swept parameter as a column; ``parameters``: {sweep:
+    swept parameter}. One row per sweep and end ("smallest", "largest") with
+    :data:`SWEEP_END_COLUMNS`: the member's outcome, duration and beat-averaged end state,
+    its turn θ_end/π − θ_start/π and its rise h_end − h_start.
+    """
+    rows = []
+    for sweep, parameter in parameters.items():
+        members = table[table["run"].astype(str).str.startswith(f"{sweep}/")]
+        if members.empty or parameter not in members:
+            raise ValueError(f"the run table has no member of sweep {sweep!r} with a column {parameter!r}")
+        members = members.sort_values(parameter)
+        for end, member in (("smallest", members.iloc[0]), ("largest", members.iloc[-1])):
+            rows.append((sweep, end, parameter, float(member[parameter]), member["outcome"],
+                         float(member["duration"]), float(member["final_theta_over_pi"]), float(member["final_h"]),
+                         float(member["final_theta_over_pi"] - member["theta_over_pi"]),
+                         float(member["final_h"] - member["h"])))
+    return pd.DataFrame(rows, columns=list(SWEEP_END_COLUMNS))

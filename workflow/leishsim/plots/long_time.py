@@ -81,13 +81,13 @@ def plot_alignment(series, rates):
 
 def plot_sweep_paths(members, *, title):
     """Beat-averaged paths in the (θ/π, h) plane, start red, ends blue; ``members``: list of
-    (label, averaged path with theta and h)."""
+    (label, path, beat-averaged path), paths with theta and h (the first is not drawn)."""
     figure, ax = plt.subplots(figsize=(4.8, 3.6))
-    for label, path in members:
-        ax.plot(path["theta"] / np.pi, path["h"], lw=1.0, label=label)
-        ax.plot(path["theta"].iloc[-1] / np.pi, path["h"].iloc[-1], "o", color="tab:blue", ms=3)
+    for label, _, averaged in members:
+        ax.plot(averaged["theta"] / np.pi, averaged["h"], lw=1.0, label=label)
+        ax.plot(averaged["theta"].iloc[-1] / np.pi, averaged["h"].iloc[-1], "o", color="tab:blue", ms=3)
     if members:
-        start = members[0][1].iloc[0]
+        start = members[0][2].iloc[0]
         ax.plot(start["theta"] / np.pi, start["h"], "o", color="tab:red", ms=5)
     ax.set_xlabel(r"$\theta/\pi$")
     ax.set_ylabel(r"$h$ (10 µm)")
@@ -98,10 +98,17 @@ def plot_sweep_paths(members, *, title):
 
 
 def plot_sweep_angles(members, *, title):
-    """θ/π against time in seconds; ``members``: list of (label, path with t and theta)."""
+    """θ/π against time in seconds: the beat-averaged curve of each member, over its
+    beat-resolved signal drawn faint, and the common start in red; ``members``: list of
+    (label, path, beat-averaged path), paths with t and theta."""
     figure, ax = plt.subplots(figsize=(4.8, 3.2))
-    for label, path in members:
-        ax.plot(path["t"] * SECONDS_PER_TIME_UNIT, path["theta"] / np.pi, lw=1.0, label=label)
+    for label, path, averaged in members:
+        (line,) = ax.plot(averaged["t"] * SECONDS_PER_TIME_UNIT, averaged["theta"] / np.pi, lw=1.2, label=label)
+        ax.plot(path["t"] * SECONDS_PER_TIME_UNIT, path["theta"] / np.pi, lw=0.4, alpha=0.25,
+                color=line.get_color())
+    if members:
+        start = members[0][1].iloc[0]
+        ax.plot(start["t"] * SECONDS_PER_TIME_UNIT, start["theta"] / np.pi, "o", color="tab:red", ms=5)
     ax.set_xlabel("time (s)")
     ax.set_ylabel(r"$\theta/\pi$")
     ax.set_title(title, fontsize=9)
