@@ -33,6 +33,7 @@ rule all:
         rules.solver_convergence_figure.output,
         rules.free_swimming_movie.output,
         rules.drag_difference_table.output,
+        rules.configuration_figure.output,
         phase_plane_figures(),
         rules.phase_plane_summary.output,
         rules.long_time_figure.output,

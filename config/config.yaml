@@ -150,3 +150,4 @@ validation:
 
 figures:
   dpi: 300
+  configuration: {h: 0.6, theta_over_pi: 0.4}

@@ -5,8 +5,8 @@ areas and Stokes's uniform traction, and Table 1's trends, omitted cells and val
 import numpy as np
 import pytest
 
-from leishsim.analysis.drag import (drag_difference, drag_difference_table, half_drags, published_comparison,
-                                    published_table, side_integral, straight_cell)
+from leishsim.analysis.drag import (axial_translation, cumulative_axial_drag, drag_difference, drag_difference_table, half_drags, published_comparison,
+                                    published_table, region_integral, straight_cell)
 from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import icosphere
 from leishsim.stokes.solve import SingleLayer, solve_dense
@@ -22,8 +22,33 @@ def test_cut_area_of_a_sphere_is_its_cap(offset):
     normal = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
     ones = np.zeros((len(sphere.vertices), 3))
     ones[:, 0] = 1.0
-    area = side_integral(sphere, ones, offset * normal, normal)[0]
+    area = region_integral(sphere, ones, offset * normal, normal)[0]
     assert area == pytest.approx(2 * np.pi * (1 + offset), rel=2e-4)
+
+
+@pytest.mark.parametrize("depth", [0.0, 0.4])
+def test_cut_area_between_two_planes_is_the_exact_zone_or_quarter(depth):
+    """Unit sphere: {y·n < d} ∩ {−y·n < d} is a zone of area 4πd (Archimedes); two
+    perpendicular planes through the centre leave a quarter, area π."""
+    sphere = icosphere(3)
+    ones = np.zeros((len(sphere.vertices), 3))
+    ones[:, 0] = 1.0
+    n, m = np.array([0.0, 0.6, 0.8]), np.array([1.0, 0.0, 0.0])
+    if depth:
+        area = region_integral(sphere, ones, [depth * n, -depth * n], [n, -n])[0]
+        assert area == pytest.approx(4 * np.pi * depth, rel=5e-4)
+    else:
+        area = region_integral(sphere, ones, np.zeros((2, 3)), [n, m])[0]
+        assert area == pytest.approx(np.pi, rel=5e-4)
+
+
+def test_axial_drag_accumulates_to_the_two_half_drags():
+    translation = axial_translation(0.6, 0.4 * np.pi, morphology=COARSE)
+    accumulated = cumulative_axial_drag(translation, stations=9)
+    wall, bulk = half_drags(0.6, 0.4 * np.pi, morphology=COARSE)
+    assert accumulated[["wall", "bulk"]].iloc[0].tolist() == [0.0, 0.0]
+    assert accumulated[["wall", "bulk"]].iloc[-1].tolist() == pytest.approx([wall, bulk], rel=1e-12)
+    assert np.all(np.diff(accumulated["s"]) > 0)
 
 
 def test_each_half_of_a_translating_sphere_carries_half_the_stokes_drag():
@@ -35,7 +60,7 @@ def test_each_half_of_a_translating_sphere_carries_half_the_stokes_drag():
     density = solve_dense(layer.matrix, np.tile([1.0, 0.0, 0.0], len(layer.nodes))).reshape(-1, 3)
     assert np.allclose(density, [1.5 / radius, 0, 0], atol=2e-3 * 1.5 / radius)
     for normal in ([0.0, 1.0, 0.0], [1.0, 1.0, 0.0] / np.sqrt(2)):
-        half = side_integral(sphere, density, np.zeros(3), np.array(normal))
+        half = region_integral(sphere, density, np.zeros(3), np.array(normal))
         assert half[0] == pytest.approx(3 * np.pi * radius, rel=1e-3)
 
 

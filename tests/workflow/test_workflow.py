@@ -13,7 +13,8 @@ from conftest import REPO, missing_tools, snakemake
 
 pytestmark = pytest.mark.workflow
 
-PRODUCTS = ["results/figures/virtual_promastigote.png", "results/tables/solver_validation.csv",
+PRODUCTS = ["results/figures/virtual_promastigote.png", "results/figures/configuration_and_drag.pdf",
+            "results/tables/solver_validation.csv",
             "results/figures/solver_convergence.png", "results/trajectories/free_swimming.parquet",
             "results/movies/free_swimming.mp4", "results/figures/video_frames.png",
             "results/figures/fourier_spectrum.png", "results/figures/model_beat_vs_data.png",

@@ -42,3 +42,42 @@ rule drag_difference_table:
         "../../envs/leishsim.yaml"
     script:
         "../scripts/drag_difference_table.py"
+
+
+# The study's Figs. 3 and 5: the configuration (h, θ), and the two halves' axial drag there.
+rule drag_illustration:
+    input:
+        sources=package_sources("stokes", "geometry", "swimmer", "analysis/drag.py"),
+    output:
+        "results/drag/cumulative_axial_drag.parquet",
+    params:
+        swimmer=config["swimmer"],
+        configuration=config["figures"]["configuration"],
+    threads: 2
+    log:
+        "results/logs/drag_illustration.log",
+    benchmark:
+        "results/benchmarks/drag_illustration.tsv"
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/drag_illustration.py"
+
+
+rule configuration_figure:
+    input:
+        drag=rules.drag_illustration.output[0],
+        mesh=rules.virtual_promastigote_mesh.output[0],
+        sources=package_sources("plots/configuration.py", "plots/virtual_promastigote.py"),
+    output:
+        report(
+            "results/figures/configuration_and_drag.pdf",
+            caption="../report/configuration_and_drag.rst",
+            category=METHODS_SWIMMER,
+        ),
+    log:
+        "results/logs/configuration_figure.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/configuration_figure.py"

@@ -27,6 +27,7 @@ PAPER_FIGURES = [
     rules.fourier_spectrum_figure.output[0],
     rules.model_beat_figure.output[0],
     rules.virtual_promastigote_figure.output[0],
+    rules.configuration_figure.output[0],
     rules.solver_convergence_figure.output[0],
     rules.beat_plane_alignment_figure.output[0],
     *phase_plane_figures(),

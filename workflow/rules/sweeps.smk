@@ -30,7 +30,8 @@ rule sweep_member:
 rule sweep_figure:
     input:
         members=lambda wildcards: sweep_members(wildcards.sweep),
-        sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
+        sources=package_sources("plots/long_time.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
+                                "analysis/runs.py"),
     output:
         report(
             "results/figures/sweep_{sweep}.pdf",

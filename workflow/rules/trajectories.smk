@@ -98,7 +98,8 @@ rule long_time_movie:
 rule long_time_figure:
     input:
         runs=long_time_runs(config["long_time"]["trajectory_figure"]),
-        sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
+        sources=package_sources("plots/long_time.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
+                                "analysis/runs.py"),
     output:
         report(
             "results/figures/long_time_trajectory.pdf",
@@ -143,7 +144,8 @@ rule beat_plane_alignment_figure:
     input:
         runs=long_time_runs(config["long_time"]["alignment_figure"]),
         rates=rules.beat_plane_tilt_rates.output[0],
-        sources=package_sources("plots/long_time.py", "analysis/long_time.py", "analysis/runs.py"),
+        sources=package_sources("plots/long_time.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
+                                "analysis/runs.py"),
     output:
         report(
             "results/figures/beat_plane_alignment.pdf",

@@ -394,7 +394,7 @@ properties:
     description: Rendering of figures.
     type: object
     additionalProperties: false
-    required: [dpi]
+    required: [dpi, configuration]
     properties:
       dpi:
         description: Resolution of raster figures (PNG), dots per inch.
@@ -402,6 +402,23 @@ properties:
         minimum: 50
         maximum: 1200
         default: 300
+      configuration:
+        description: >
+          The configuration (h, θ) drawn in results/figures/configuration_and_drag.pdf (the
+          study's Figs. 3 and 5): its definition, and the axial drag of the two halves of the
+          straight cell translating along its axis there.
+        type: object
+        additionalProperties: false
+        required: [h, theta_over_pi]
+        properties:
+          h: {type: number, exclusiveMinimum: 0, default: 0.6, description: Height of the flagellar base.}
+          theta_over_pi:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            default: 0.4
+            description: Angle θ/π of the cell axis from the direction into the wall.
+        default: {h: 0.6, theta_over_pi: 0.4}
 $defs:
   grid:
     type: object

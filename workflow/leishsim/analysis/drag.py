@@ -18,12 +18,14 @@ section in the cutting plane, whose normal is ±m ⟂ x1, so ∫_half n·x1 dS =
 does not depend on that choice.
 """
 
+from typing import NamedTuple
+
 import numpy as np
 import pandas as pd
 from numba import njit
 
 from leishsim.dynamics.velocity import minimum_gap
-from leishsim.geometry import merge
+from leishsim.geometry import TriangleMesh, merge
 from leishsim.stokes.assembly import element_geometry, element_point
 from leishsim.stokes.quadrature import triangle_rule
 from leishsim.stokes.solve import SingleLayer, solve_dense
@@ -38,18 +40,23 @@ _TESTS = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0],
 
 
 @njit(cache=True, fastmath=False)
-def _signed_distance(g, xi, eta, point, normal):
+def _inside(g, xi, eta, points, normals):
+    """Whether the element point (ξ, η) has (y − p_j)·n_j < 0 for every plane j, and its Jacobian."""
     x0, x1, x2, jac = element_point(g, xi, eta)
-    return (x0 - point[0]) * normal[0] + (x1 - point[1]) * normal[1] + (x2 - point[2]) * normal[2], jac
+    for j in range(points.shape[0]):
+        if (x0 - points[j, 0]) * normals[j, 0] + (x1 - points[j, 1]) * normals[j, 1] \
+                + (x2 - points[j, 2]) * normals[j, 2] >= 0.0:
+            return False, jac
+    return True, jac
 
 
 @njit(cache=True, fastmath=False)
-def _negative_side_integral(geometry, faces, density, point, normal, bary, weights, tests, max_depth):
-    """∫ q dS over the part of the surface with (y − point)·normal < 0, shape (3,).
+def _region_integral(geometry, faces, density, points, normals, bary, weights, tests, max_depth):
+    """∫ q dS over the part of the surface with (y − p_j)·n_j < 0 for every j, shape (3,).
 
     q is linear on each element from its vertex values ``density`` (n, 3). Elements
-    (and sub-elements) with test points on both sides are split into four, to
-    ``max_depth`` levels; at the deepest level the side is decided per Gauss point.
+    (and sub-elements) with test points inside and outside the region are split into
+    four, to ``max_depth`` levels; at the deepest level each Gauss point is decided.
     """
     total = np.zeros(3)
     stack = np.empty((1 + 3 * max_depth, 3, 2))
@@ -63,18 +70,18 @@ def _negative_side_integral(geometry, faces, density, point, normal, bary, weigh
             top -= 1
             p = stack[top].copy()
             level = levels[top]
-            negative = positive = 0
+            inner = outer = 0
             for t in range(tests.shape[0]):
                 xi = tests[t, 0] * p[0, 0] + tests[t, 1] * p[1, 0] + tests[t, 2] * p[2, 0]
                 eta = tests[t, 0] * p[0, 1] + tests[t, 1] * p[1, 1] + tests[t, 2] * p[2, 1]
-                s, _ = _signed_distance(g, xi, eta, point, normal)
-                if s < 0.0:
-                    negative += 1
+                inside, _ = _inside(g, xi, eta, points, normals)
+                if inside:
+                    inner += 1
                 else:
-                    positive += 1
-            if negative == 0:
+                    outer += 1
+            if inner == 0:
                 continue
-            if positive > 0 and level < max_depth:
+            if outer > 0 and level < max_depth:
                 m01 = 0.5 * (p[0] + p[1])
                 m12 = 0.5 * (p[1] + p[2])
                 m20 = 0.5 * (p[2] + p[0])
@@ -88,8 +95,8 @@ def _negative_side_integral(geometry, faces, density, point, normal, bary, weigh
             for q in range(weights.shape[0]):
                 xi = bary[q, 0] * p[0, 0] + bary[q, 1] * p[1, 0] + bary[q, 2] * p[2, 0]
                 eta = bary[q, 0] * p[0, 1] + bary[q, 1] * p[1, 1] + bary[q, 2] * p[2, 1]
-                s, jac = _signed_distance(g, xi, eta, point, normal)
-                if positive > 0 and s >= 0.0:
+                inside, jac = _inside(g, xi, eta, points, normals)
+                if outer > 0 and not inside:
                     continue
                 w = 0.5 * det * weights[q] * jac
                 l0 = 1.0 - xi - eta
@@ -99,16 +106,17 @@ def _negative_side_integral(geometry, faces, density, point, normal, bary, weigh
     return total
 
 
-def side_integral(mesh, density, point, normal):
-    """∫ q dS over the part of ``mesh`` on the side (y − point)·normal < 0, shape (3,).
+def region_integral(mesh, density, points, normals):
+    """∫ q dS over the part of ``mesh`` where (y − p_j)·n_j < 0 for every plane j, shape (3,).
 
-    ``density`` (n, 3): vertex values of q, linear on each curved element.
+    ``density`` (n, 3): vertex values of q, linear on each curved element; ``points``,
+    ``normals`` (k, 3): a point and a normal of each plane (k ≥ 1).
     """
     bary, weights = triangle_rule(5)
-    return _negative_side_integral(element_geometry(mesh), np.ascontiguousarray(mesh.faces, dtype=np.int64),
-                                   np.ascontiguousarray(density, dtype=float),
-                                   np.asarray(point, dtype=float), np.asarray(normal, dtype=float),
-                                   bary, weights, _TESTS, CUT_DEPTH)
+    points, normals = np.atleast_2d(np.asarray(points, dtype=float)), np.atleast_2d(np.asarray(normals, dtype=float))
+    return _region_integral(element_geometry(mesh), np.ascontiguousarray(mesh.faces, dtype=np.int64),
+                            np.ascontiguousarray(density, dtype=float), np.ascontiguousarray(points),
+                            np.ascontiguousarray(normals), bary, weights, _TESTS, CUT_DEPTH)
 
 
 def straight_cell(h, theta, morphology):
@@ -118,25 +126,57 @@ def straight_cell(h, theta, morphology):
     return cell.transformed(orientation, x0)
 
 
-def half_drags(h, theta, *, morphology=None, quadrature=None):
-    """Axial drags (D_wall, D_bulk) of the two halves of the translating straight cell.
+class AxialTranslation(NamedTuple):
+    """The straight cell translating at unit speed along its axis (µ = 1), lab frame."""
 
-    Unit speed along x1, µ = 1, lengths in units of 10 µm. Raises ValueError if the
-    cell reaches the wall or if θ is 0 or π (the cutting plane is then normal to the
-    wall and neither half faces it).
-    """
+    mesh: TriangleMesh  # body faces, then flagellum faces
+    density: np.ndarray  # (n_vertices, 3): vertex values of q, the force per area on the fluid
+    base: np.ndarray  # x0, the flagellar base, on the cutting plane
+    axis: np.ndarray  # x1, the direction of translation
+    away: np.ndarray  # m, the cutting plane's unit normal pointing away from the wall
+
+
+def axial_translation(h, theta, *, morphology=None, quadrature=None):
+    """Solve the straight cell of ``morphology`` at (h, θ) translated along x1 without
+    rotation; lengths in units of 10 µm. Raises ValueError if θ is 0 or π (the cutting
+    plane then contains the wall normal and neither half faces the wall)."""
     morphology = Morphology() if morphology is None else morphology
     x0, orientation = planar_configuration(h, theta)
     axis, lateral = orientation[:, 0], orientation[:, 1]
     if abs(lateral[0]) < 1e-12:
         raise ValueError(f"θ = {theta:g}: the cutting plane contains the wall normal, so no half faces the wall")
-    away = lateral if lateral[0] > 0 else -lateral
     mesh = straight_cell(h, theta, morphology)
     layer = SingleLayer.assemble(mesh, wall=True, quadrature=quadrature)
     density = solve_dense(layer.matrix, np.tile(axis, len(layer.nodes))).reshape(-1, 3)
-    wall_side = side_integral(mesh, density, x0, away) @ axis
-    bulk_side = side_integral(mesh, density, x0, -away) @ axis
-    return wall_side, bulk_side
+    return AxialTranslation(mesh, density, x0, axis, lateral if lateral[0] > 0 else -lateral)
+
+
+def half_drags(h, theta, *, morphology=None, quadrature=None):
+    """Axial drags (D_wall, D_bulk) of the two halves of the translating straight cell
+    (:func:`axial_translation`). Raises ValueError if the cell reaches the wall or if θ
+    is 0 or π."""
+    translation = axial_translation(h, theta, morphology=morphology, quadrature=quadrature)
+    return tuple(region_integral(translation.mesh, translation.density, translation.base, sign * translation.away)
+                 @ translation.axis for sign in (1.0, -1.0))
+
+
+def cumulative_axial_drag(translation, stations=41):
+    """Axial drag of the wall and bulk halves accumulated along the cell axis.
+
+    At each of ``stations`` equally spaced axial coordinates s from just behind the cell's
+    rear end to just past its front, the drag of each half on the part of the cell with (y − x0)·x1 < s, i.e.
+    the cut of :func:`half_drags` with a second plane; the last station gives D_wall and
+    D_bulk. Returns a DataFrame with ``s`` (units of 10 µm from x0) and ``wall``,
+    ``bulk`` (µUL at unit speed U).
+    """
+    mesh, density, base, axis, away = translation
+    extent = (mesh.vertices - base) @ axis
+    margin = 0.01 * (extent.max() - extent.min())  # curved elements may bulge past the vertices
+    s = np.linspace(extent.min() - margin, extent.max() + margin, stations)
+    drags = {half: [region_integral(mesh, density, [base, base + station * axis], [sign * away, axis]) @ axis
+                    for station in s]
+             for half, sign in (("wall", 1.0), ("bulk", -1.0))}
+    return pd.DataFrame({"s": s, **drags})
 
 
 def drag_difference(h, theta, *, body_length=1.1, morphology=None, quadrature=None):

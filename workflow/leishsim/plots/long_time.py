@@ -5,17 +5,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.collections import PolyCollection  # noqa: E402
 
-from leishsim.plots.virtual_promastigote import STYLE  # noqa: E402
+from leishsim.plots.virtual_promastigote import draw_mesh_2d  # noqa: E402
 
 SECONDS_PER_TIME_UNIT = 0.1
-
-
-def _draw_mesh(ax, parts, alpha):
-    for part, mesh in parts.items():
-        triangles = mesh.vertices[mesh.faces][:, :, [1, 0]]  # x̂2 across, x̂1 (height) up
-        ax.add_collection(PolyCollection(triangles, linewidths=0.1, alpha=alpha, **STYLE.get(part, {})))
 
 
 def plot_long_time(runs):
@@ -26,8 +19,8 @@ def plot_long_time(runs):
     """
     figure, axes = plt.subplots(len(runs), 1, figsize=(6.0, 2.4 * len(runs)), squeeze=False)
     for ax, (title, (start, end), path) in zip(axes[:, 0], runs):
-        _draw_mesh(ax, start, alpha=0.3)
-        _draw_mesh(ax, end, alpha=1.0)
+        draw_mesh_2d(ax, start, alpha=0.3)
+        draw_mesh_2d(ax, end)
         ax.plot(path["x0_2"], path["x0_1"], "k-", lw=1.0)
         points = np.vstack([m.vertices[:, [1, 0]] for parts in (start, end) for m in parts.values()])
         low, high = points.min(axis=0) - 0.2, points.max(axis=0) + 0.2

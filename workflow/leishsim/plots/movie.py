@@ -9,9 +9,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.collections import PolyCollection  # noqa: E402
 
-from leishsim.plots.virtual_promastigote import STYLE  # noqa: E402
+from leishsim.plots.virtual_promastigote import draw_mesh_2d  # noqa: E402
 
 
 def render_frames(meshes, paths, *, width_px=960, dpi=160, margin=0.15, wall=False):
@@ -41,9 +40,7 @@ def render_frames(meshes, paths, *, width_px=960, dpi=160, margin=0.15, wall=Fal
         ax.set_axis_off()
         if wall:
             ax.axhspan(low[0], 0.0, color="0.75")
-        for part, mesh in parts.items():
-            triangles = mesh.vertices[mesh.faces][:, :, [across, up]]
-            ax.add_collection(PolyCollection(triangles, linewidths=0.2, **STYLE.get(part, {})))
+        draw_mesh_2d(ax, parts, across=across, up=up, linewidth=0.2)
         if len(path) > 1:
             ax.plot(path[:, across], path[:, up], "k--", lw=0.8, zorder=3)
         figure.canvas.draw()

@@ -5,6 +5,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
 from mpl_toolkits.mplot3d import proj3d  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
@@ -12,6 +13,14 @@ STYLE = {
     "body": {"facecolor": "#d9544d", "edgecolor": "#5a1410"},
     "flagellum": {"facecolor": "#9aa7b5", "edgecolor": "#3b4652"},
 }
+
+
+def draw_mesh_2d(ax, parts, *, across=1, up=0, alpha=1.0, linewidth=0.1):
+    """Project the meshes (dict part -> TriangleMesh) on the plane of coordinates ``across``
+    (horizontal) and ``up`` (vertical); default: lab x̂2 across, x̂1 (the height) up."""
+    for part, mesh in parts.items():
+        triangles = mesh.vertices[mesh.faces][:, :, [across, up]]
+        ax.add_collection(PolyCollection(triangles, linewidths=linewidth, alpha=alpha, **STYLE.get(part, {})))
 
 
 def plot_virtual_promastigote(meshes, *, axis_length=0.45):
