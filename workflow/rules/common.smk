@@ -32,7 +32,7 @@ def package_sources(*parts):
 
 # Report categories (snakemake --report): the study's sections, in its order.
 METHODS_VIDEO = "1. Methods: videomicroscopy and flagellar kinematics (Figs. 1, 4)"
-METHODS_SWIMMER = "2. Methods: the virtual promastigote and the numerical scheme (Fig. 2)"
+METHODS_SWIMMER = "2. Methods: the virtual promastigote and the numerical scheme (Figs. 2, 3, 5)"
 RESULTS_ALIGNMENT = "3. Results: beat-plane alignment and tip-first contact (§3.2-3.3, Table 1)"
 RESULTS_NO_FORCE = "4. Results: swimming without a surface force (§3.4, Figs. 6, 7)"
 RESULTS_FORCE = "5. Results: repulsive surface forces (§3.5, Fig. 8, Movies 2-5)"
