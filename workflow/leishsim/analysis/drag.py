@@ -163,10 +163,10 @@ def half_drags(h, theta, *, morphology=None, quadrature=None):
 def cumulative_axial_drag(translation, stations=41):
     """Axial drag of the wall and bulk halves accumulated along the cell axis.
 
-    At each of ``stations`` equally spaced axial coordinates s from just behind the cell's
-    rear end to just past its front, the drag of each half on the part of the cell with (y − x0)·x1 < s, i.e.
-    the cut of :func:`half_drags` with a second plane; the last station gives D_wall and
-    D_bulk. Returns a DataFrame with ``s`` (units of 10 µm from x0) and ``wall``,
+    At each of ``stations`` equally spaced axial coordinates s, from just behind the cell's
+    rear end to just past its front, the drag of each half on the part of the cell with
+    (y − x0)·x1 < s: the cut of :func:`half_drags` with a second plane. The last station
+    gives D_wall and D_bulk. Returns a DataFrame with ``s`` (units of 10 µm from x0) and ``wall``,
     ``bulk`` (µUL at unit speed U).
     """
     mesh, density, base, axis, away = translation
