@@ -1,15 +1,28 @@
 # leishsim: every figure and table of Walker et al. (2019), boundary behaviours of
 # Leishmania mexicana, rebuilt from configuration. This file is the table of contents;
 # the rules live in workflow/rules/, one file per figure/table family.
+import sys
+
+from jsonschema import ValidationError
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
+
+# The checkout's own package, also at parse time (config messages, rule sources).
+sys.path.insert(0, f"{workflow.basedir}/workflow")
+from leishsim.config_errors import config_error_message
 
 
 configfile: "config/config.yaml"
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+try:
+    validate(config, "workflow/schemas/config.schema.yaml")
+except WorkflowError as error:
+    if not isinstance(error.__context__, ValidationError):
+        raise
+    raise WorkflowError(f"invalid config\n{config_error_message(error.__context__)}") from None
 
 
 report: "workflow/report/workflow.rst"
@@ -47,5 +60,6 @@ rule all:
         rules.model_beat_figure.output,
         rules.tracking_accuracy.output,
         rules.user_videos_table.output if config["videos"] else [],
+        rules.paper_values.output,
         rules.manuscript.output if HAVE_TEX else [],
     default_target: True

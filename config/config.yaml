@@ -80,6 +80,7 @@ phase_planes:
 
 long_time:
   steps_per_beat: 20
+  checkpoint_beats: 2
   runs:
     puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.25, beats: 40, wall_force: 10000.0}
     pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.4, beats: 160, wall_force: 10000.0}

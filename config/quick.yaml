@@ -56,6 +56,7 @@ phase_planes:
 
 long_time:
   steps_per_beat: 6
+  checkpoint_beats: 1
   runs:
     puller_parallel: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 10000.0}
     pusher_parallel: {mode: pusher, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 10000.0}

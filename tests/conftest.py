@@ -24,12 +24,65 @@ def missing_tools(*tools):
     return missing
 
 
+def _debian_packages(section):
+    """The packages of envs/debian.txt listed under the comment line that mentions ``section``."""
+    packages, inside = [], False
+    for line in (REPO / "envs" / "debian.txt").read_text().splitlines():
+        if line.startswith("#"):
+            inside = section in line
+        elif inside and line.strip():
+            packages.append(line.strip())
+    return packages
+
+
+def requires(tools, what, section):
+    """Skip marker for a test that needs the system ``tools``: skipped, with the reason and the
+    install line, where one is missing (outside CI, see :func:`missing_tools`)."""
+    missing = missing_tools(*tools)
+    install = "sudo apt-get install " + " ".join(_debian_packages(section))
+    return pytest.mark.skipif(bool(missing), reason=f"{what} not installed (no {', '.join(missing)} on PATH): "
+                                                    f"{install}")
+
+
+TEX_TOOLS = ("latexmk", "pdflatex")
+SLURM_TOOLS = ("munged", "slurmctld", "slurmd", "sbatch", "squeue", "sinfo", "scontrol")
+requires_tex = requires(TEX_TOOLS, "TeX Live", "TeX Live")
+requires_slurm = requires(SLURM_TOOLS, "SLURM", "SLURM")
+
+EBML_MAGIC = b"\x1a\x45\xdf\xa3"  # the first bytes of every Matroska/WebM file
+
+
+def codec_of(path):
+    """(document type, codec id) named in a WebM file's header, e.g. ("webm", "V_VP9")."""
+    head = path.read_bytes()[:4096]
+    assert head.startswith(EBML_MAGIC), f"{path} is not a Matroska/WebM file"
+    doctype = "webm" if b"webm" in head else "matroska"
+    codec = next((c for c in ("V_VP9", "V_VP8", "V_AV1", "V_MPEG4/ISO/AVC") if c.encode() in head), None)
+    return doctype, codec
+
+
 COPIED = ["Snakefile", "config", "envs", "workflow", "paper"]
 
 
 def snakemake(*arguments, cwd, env=None):
     return subprocess.run([sys.executable, "-m", "snakemake", *arguments], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=3600)
+
+
+def path_without(tools, shadow):
+    """A PATH on which none of ``tools`` is found: each folder of the current PATH that holds
+    one is replaced by ``shadow``/<k>, a folder of links to everything else in it."""
+    folders = []
+    for k, folder in enumerate(os.environ.get("PATH", "").split(os.pathsep)):
+        if folder and any((Path(folder) / tool).exists() for tool in tools):
+            copy = Path(shadow) / str(k)
+            copy.mkdir(parents=True)
+            for entry in Path(folder).iterdir():
+                if entry.name not in tools:
+                    (copy / entry.name).symlink_to(entry)
+            folder = str(copy)
+        folders.append(folder)
+    return os.pathsep.join(folders)
 
 
 def job_counts(dry_run_output):

@@ -37,7 +37,8 @@ def test_pusher_shape_is_the_puller_shape_at_reversed_time():
         np.testing.assert_array_equal(pusher.shape(xi, pusher.phase(t)), puller.shape(xi, puller.phase(-t)))
 
 
-@pytest.mark.parametrize("field, value", [("mode", "sideways"), ("frequency", 0.0), ("amplitude", -0.1)])
+@pytest.mark.parametrize("field, value", [("mode", "sideways"), ("frequency", 0.0), ("amplitude", -0.1),
+                                          ("amplitude", 0.0)])
 def test_invalid_beat_is_refused(field, value):
     with pytest.raises(ValueError, match=field):
         Beat(**{field: value})

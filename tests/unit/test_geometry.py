@@ -333,7 +333,7 @@ def face_set(mesh, decimals=12):
 @pytest.mark.parametrize("mirror", [[1.0, 1.0, -1.0], [1.0, -1.0, 1.0]], ids=["own plane", "in-plane normal"])
 def test_planar_tube_triangulation_is_mirror_symmetric(mirror):
     # staggered rings with even P: the tube about the mirrored centreline is the mirrored
-    # tube, faces included (mirroring x2 is the beat half a period on, DESIGN.md §2)
+    # tube, faces included (mirroring x2 is the beat half a period on, workflow/leishsim/README.md)
     centreline = flagellum_centreline()
     mirrored_tube = capped_tube(centreline * mirror, FLAGELLUM_RADIUS)
     tube = capped_tube(centreline, FLAGELLUM_RADIUS)

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import missing_tools
+from conftest import requires_tex
 from leishsim.manuscript import format_value, table_values, value_name, values_tex
 
 
@@ -61,7 +61,7 @@ def test_missing_tex_names_the_packages_to_install(monkeypatch, tmp_path):
     assert not (tmp_path / "ms.pdf").exists()
 
 
-@pytest.mark.skipif(bool(missing_tools("latexmk", "pdflatex")), reason="TeX Live not installed (.ci/run installs it)")
+@requires_tex
 def test_values_typeset_and_an_unknown_name_stops_latex(tmp_path, monkeypatch):
     from leishsim.manuscript import build_pdf
 

@@ -1,13 +1,26 @@
-"""Video I/O refusals, the sine fit, the spectral peak, and tracking of one synthetic frame."""
+"""Video I/O refusals, the sine fit, the spectral peak, tracking of one synthetic frame, and
+the spectrum and fits a tracking job stores."""
 
 import cv2
 import numpy as np
 import pytest
 
-from leishsim.video.analysis import dominant_frequency, fit_sine
+from leishsim.io import read_table, write_table
+from leishsim.video.analysis import (
+    FIT_PARAMETERS,
+    TABLE_ORDER,
+    analyse_traces,
+    dominant_frequency,
+    fit_sine,
+    fits_from_table,
+    spectral_peak,
+    spectrum_from_table,
+    tracking_tables,
+    waveforms_from_table,
+)
 from leishsim.video.io import VideoError, read_video, write_avi
 from leishsim.video.synth import CellParameters, Imaging, render_video
-from leishsim.video.track import track_frame
+from leishsim.video.track import ARCLENGTH_STEP_UM, FrameTrace, track_frame
 
 
 def test_unreadable_empty_and_short_videos_are_refused_by_name(tmp_path):
@@ -68,3 +81,66 @@ def test_a_synthetic_frame_is_traced_in_the_cell_frame():
     # the waveform starts at the base, with x1 along the body axis
     np.testing.assert_allclose(trace.waveform[0], 0.0, atol=1e-12)
     assert trace.waveform[-1, 0] > 0.3 * cell.flagellum_length_um
+
+
+FPS, BEAT_HZ, WAVELENGTH_UM, AMPLITUDE_UM = 200.0, 18.7, 8.0, 1.5
+#: frames of the run that fail to track, bridged in time for the spectrum
+BAD = (17, 40, 41)
+
+
+def _beating_run(frames=100):
+    """Traces of a run of the single-sine beat x2 = A[sin(k s + ωt) − sin(ωt)] along a
+    flagellum straight in x1 (so x1 = s), with the frames BAD failed."""
+    s = ARCLENGTH_STEP_UM * np.arange(60)
+    traces = []
+    for n in range(frames):
+        if n in BAD:
+            traces.append(FrameTrace(False))
+            continue
+        phase = 2 * np.pi * BEAT_HZ * n / FPS
+        x2 = AMPLITUDE_UM * (np.sin(2 * np.pi * s / WAVELENGTH_UM + phase) - np.sin(phase))
+        traces.append(FrameTrace(True, body_length=10.0, flagellum_length=s[-1], waveform=np.column_stack([s, x2])))
+    return traces
+
+
+def _stored(table, name, tmp_path):
+    write_table(table, tmp_path / f"{name}.parquet", parameters={"fps": FPS}, sort_by=TABLE_ORDER[name])
+    return read_table(tmp_path / f"{name}.parquet")[0]
+
+
+def test_the_stored_spectrum_is_the_one_the_frequency_was_measured_from(tmp_path):
+    analysis = analyse_traces(_beating_run(), FPS, start=7)
+    stored = spectrum_from_table(_stored(tracking_tables(analysis)["spectrum"], "spectrum", tmp_path))
+    for read, kept in zip(stored, analysis.spectrum):
+        np.testing.assert_array_equal(read, kept)
+    frequencies, arclengths, power = stored
+    # the whole run, its bad frames bridged: the frame rate kept, no frames closed up
+    np.testing.assert_array_equal(frequencies, np.fft.rfftfreq(analysis.run_length, 1 / FPS))
+    assert spectral_peak(frequencies, power)[0] == analysis.parameters()["frequency_hz"]
+    assert analysis.frequency_hz == pytest.approx(BEAT_HZ, rel=5e-3)
+    assert arclengths[1] == ARCLENGTH_STEP_UM and power.shape == (len(frequencies), 60)
+
+
+def test_the_fits_table_has_a_row_per_analysed_frame_and_pairs_with_the_waveforms(tmp_path):
+    analysis = analyse_traces(_beating_run(), FPS, start=7)
+    tables = {name: _stored(table, name, tmp_path) for name, table in tracking_tables(analysis).items()}
+    fits = tables["fits"]
+    assert len(fits) == analysis.run_length
+    np.testing.assert_array_equal(fits["frame"], 7 + np.arange(analysis.run_length))
+    np.testing.assert_array_equal(np.flatnonzero(~fits["fitted"]), BAD)
+    assert fits.loc[~fits["fitted"], list(FIT_PARAMETERS)].isna().all().all()
+    frames, parameters = fits_from_table(fits)
+    np.testing.assert_array_equal(parameters, analysis.fits)
+    assert np.median(np.abs(parameters[:, 0])) == analysis.amplitude_um == pytest.approx(AMPLITUDE_UM, rel=1e-6)
+    shapes = waveforms_from_table(tables["waveform"])
+    assert list(shapes) == list(frames)
+    for shape, waveform in zip([shapes[frame] for frame in frames], analysis.waveforms):
+        np.testing.assert_array_equal(shape, waveform)
+
+
+def test_a_video_that_did_not_track_stores_empty_tables_with_the_same_columns():
+    analysis = analyse_traces(_beating_run(), FPS)
+    for name, empty in tracking_tables(None).items():
+        table = tracking_tables(analysis)[name]
+        assert empty.empty and list(empty.columns) == list(table.columns), name
+        assert list(empty.dtypes) == list(table.dtypes), name

@@ -4,16 +4,13 @@ with the project's profile) give the numbers of the local run."""
 import numpy as np
 import pytest
 
-from conftest import copy_workflow, job_counts, missing_tools, snakemake
+from conftest import copy_workflow, job_counts, requires_slurm, snakemake
 from local_slurm import PARTITION, local_slurm
 
 pytestmark = pytest.mark.workflow
 
-SLURM_TOOLS = ("munged", "slurmctld", "slurmd", "sbatch", "squeue", "sinfo", "scontrol")
 
-
-@pytest.mark.skipif(bool(missing_tools(*SLURM_TOOLS)),
-                    reason="slurm-wlm is not installed (apt-get install slurmctld slurmd slurm-client munge)")
+@requires_slurm
 def test_phase_plane_chunks_run_through_slurm(quick_run, tmp_path):
     from leishsim.io import read_table
 

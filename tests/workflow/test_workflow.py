@@ -1,22 +1,29 @@
 """The workflow end to end: the quick configuration in a temporary copy of the repository,
 a second dry run with nothing to do, config validation before any job, and the linter."""
 
+import json
 import os
 import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import cv2
 import pandas as pd
 import pytest
 import yaml
 
-from conftest import REPO, missing_tools, snakemake
+from conftest import REPO, TEX_TOOLS, codec_of, copy_workflow, job_counts, path_without, requires_tex, snakemake
 
 pytestmark = pytest.mark.workflow
 
 PRODUCTS = ["results/figures/virtual_promastigote.png", "results/figures/configuration_and_drag.pdf",
             "results/tables/solver_validation.csv",
             "results/figures/solver_convergence.png", "results/trajectories/free_swimming.parquet",
-            "results/movies/free_swimming.mp4", "results/figures/video_frames.png",
+            "results/movies/free_swimming.webm", "results/figures/video_frames.png",
             "results/figures/fourier_spectrum.png", "results/figures/model_beat_vs_data.png",
             "results/tables/beat_parameters.csv", "results/tables/beat_parameters.tex",
             "results/tables/tracking_accuracy.csv", "results/tables/drag_difference.csv",
@@ -27,7 +34,7 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/figures/configu
             "results/figures/long_time_trajectory.pdf", "results/figures/beat_plane_alignment.pdf",
             "results/tables/long_time.csv", "results/tables/long_time.tex", "results/tables/sweep_ends.csv",
             "results/trajectories/beat_plane_tilt_rates.parquet", "results/paper/values.tex",
-            *(f"results/movies/{run}.mp4" for run in ("collision", "deflection_passive", "puller_parallel",
+            *(f"results/movies/{run}.webm" for run in ("collision", "deflection_passive", "puller_parallel",
                                                       "pusher_parallel")),
             *(f"results/figures/sweep_{sweep}.pdf"
               for sweep in ("body_length_repulsive", "body_length_passive", "aspect_ratio", "wall_force"))]
@@ -37,20 +44,24 @@ def test_quick_config_builds_every_product(quick_run):
     for product in PRODUCTS:
         path = quick_run / product
         assert path.is_file() and path.stat().st_size > 0, product
-    for log in (quick_run / "results" / "logs").glob("*.log"):
+    for log in (quick_run / "results" / "logs").rglob("*.log"):
         assert "Traceback" not in log.read_text(), log.name
+    for movie in (quick_run / "results" / "movies").glob("*"):
+        assert codec_of(movie) == ("webm", "V_VP9"), movie.name  # the report's browsers play it
 
 
 def test_paper_reads_its_numbers_from_the_results(quick_run):
-    """The values file holds the tables' cells; with TeX Live, `all` typesets the note with
-    every figure (a page count well above the text's own)."""
+    """The values file holds the tables' cells, with or without TeX Live."""
     values = (quick_run / "results/paper/values.tex").read_text()
     assert r"\lsv@def{long_time/collision/outcome}{contact}" in values
     assert r"\lsv@def{config/swimmer/flagellum_bands}{11}" in values
+
+
+@requires_tex
+def test_paper_is_typeset_with_every_figure(quick_run):
+    """With TeX Live, `all` typesets the note with every figure (a page count well above the
+    text's own) and no undefined reference."""
     pdf = quick_run / "results/paper/ms.pdf"
-    if missing_tools("latexmk", "pdflatex"):
-        assert not pdf.exists()
-        return
     log = (quick_run / "results/paper/ms.log").read_text(errors="replace")  # pdflatex's last pass
     pages = re.findall(r"Output written on \S*ms\.pdf \((\d+) pages", log)
     assert pdf.is_file() and pages and int(pages[-1]) >= 5
@@ -86,6 +97,10 @@ def test_drag_table_marks_cells_through_the_wall(quick_run):
     table = pd.read_csv(quick_run / "results/tables/drag_difference.csv")
     through = table["min_gap"] <= 0
     assert through.any() and table.loc[through, "drag_difference"].isna().all()
+    assert (table.loc[through, "status"] == "inside the wall").all()
+    assert (table.loc[~through, "status"] == "computed").all()
+    log = (quick_run / "results/logs/drag_difference.log").read_text()
+    assert log.count("the cell is marked 'inside the wall'") == through.sum()
     assert (table.loc[~through, "drag_difference"] > 0).all()
     assert r"$\cdot$" in (quick_run / "results/tables/drag_difference.tex").read_text()
     assert table["published"].notna().sum() == 28  # the quick grid is the original's
@@ -104,26 +119,152 @@ def test_long_time_table_lists_every_run_with_an_outcome(quick_run):
     assert collision["contact_distance_from_tip"] < 0.1  # head-on, the tip touches first
 
 
+def test_without_tex_all_builds_everything_but_the_pdf(quick_run, tmp_path):
+    """With TeX hidden from PATH, `all` rebuilds the values file the paper reads and leaves out
+    only the PDF, saying so; naming the PDF fails with the packages to install."""
+    root = tmp_path / "workflow"
+    shutil.copytree(quick_run, root, symlinks=True)
+    for product in ("values.tex", "ms.pdf"):
+        (root / "results" / "paper" / product).unlink(missing_ok=True)
+    environment = {**os.environ, "PATH": path_without(TEX_TOOLS, tmp_path / "path")}
+    assert shutil.which("pdflatex", path=environment["PATH"]) is None
+    run = snakemake("all", "--cores", "2", "--configfile", "config/quick.yaml", cwd=root, env=environment)
+    assert run.returncode == 0, run.stderr[-4000:]
+    assert "skips results/paper/ms.pdf" in run.stderr
+    assert (root / "results/paper/values.tex").stat().st_size > 0
+    assert not (root / "results/paper/ms.pdf").exists()
+    run = snakemake("results/paper/ms.pdf", "--cores", "1", "--configfile", "config/quick.yaml", cwd=root,
+                    env=environment)
+    assert run.returncode != 0 and "apt-get install latexmk" in run.stdout + run.stderr
+    assert not (root / "results/paper/ms.pdf").exists()
+
+
+def test_a_killed_long_time_run_resumes_from_its_checkpoint(quick_run, tmp_path):
+    """The quick collision run, killed (SIGKILL, Snakemake and the job) once it has saved a
+    checkpoint, then run again: it goes on from the checkpoint, logs its progress as it goes,
+    and its trajectory is the uninterrupted one of the quick run, row for row."""
+    from leishsim.io import read_table
+
+    root = copy_workflow(tmp_path / "workflow")
+    target = "results/trajectories/collision.parquet"
+    checkpoint = root / "results/checkpoints/trajectories/collision.parquet"
+    job = subprocess.Popen([sys.executable, "-m", "snakemake", target, "--cores", "1", "--configfile",
+                            "config/quick.yaml"], cwd=root, start_new_session=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 600
+    while not checkpoint.exists() and job.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    os.killpg(job.pid, signal.SIGKILL)
+    job.wait()
+    assert checkpoint.exists(), "the job ended before it saved a checkpoint"
+    assert not (root / target).exists()
+    saved, _ = read_table(checkpoint)
+    assert snakemake(target, "--unlock", "--configfile", "config/quick.yaml", cwd=root).returncode == 0
+    run = snakemake(target, "--cores", "1", "--configfile", "config/quick.yaml", cwd=root)
+    assert run.returncode == 0, run.stderr[-4000:]
+    log = (root / "results/logs/trajectories/collision.log").read_text()
+    assert f"resumed from checkpoint {checkpoint.relative_to(root)} at t = {saved['t'].iloc[-1]:.6g}" in log
+    assert re.search(r"trajectory: [\d.]+ of [\d.]+ time units \([\d.]+ %\), steps \d+, gap", log)
+    assert not checkpoint.exists()  # removed once the trajectory is written
+    resumed, _ = read_table(root / target)
+    uninterrupted, _ = read_table(quick_run / target)
+    assert len(saved) < len(resumed)
+    pd.testing.assert_frame_equal(resumed, uninterrupted, check_exact=True)
+
+
 def test_second_dry_run_has_nothing_to_do(quick_run):
     run = snakemake("all", "-n", "--configfile", "config/quick.yaml", cwd=quick_run)
     assert run.returncode == 0, run.stderr[-4000:]
     assert "Nothing to be done" in run.stdout + run.stderr
 
 
-def test_restyling_a_figure_reruns_only_its_plot(quick_run):
-    """Editing the plotting code marks the figure for rerun, never the mesh it reads."""
-    source = quick_run / "workflow" / "leishsim" / "plots" / "virtual_promastigote.py"
+def rules_planned_after_editing(root, module):
+    """{rule: jobs} that a dry run of `all` plans after a content edit of the package ``module``
+    (Snakemake compares checksums, so a bare touch would plan nothing); the edit is undone."""
+    source = root / "workflow" / "leishsim" / module
     original, before = source.read_text(), source.stat()
     try:
-        source.write_text(original + "# restyled\n")
-        run = snakemake("all", "-n", "--configfile", "config/quick.yaml", cwd=quick_run)
+        source.write_text(original + "# edited\n")
+        run = snakemake("all", "-n", "--configfile", "config/quick.yaml", cwd=root)
     finally:
         source.write_text(original)
         os.utime(source, ns=(before.st_atime_ns, before.st_mtime_ns))
     assert run.returncode == 0, run.stderr[-4000:]
-    jobs = run.stdout + run.stderr
-    assert "rule virtual_promastigote_figure" in jobs
-    assert "rule virtual_promastigote_mesh" not in jobs
+    return job_counts(run.stdout)
+
+
+# The rules downstream of every figure: `all` and the PDF that includes it.
+LAST = {"all", "manuscript"}
+
+
+def test_restyling_a_figure_reruns_only_its_plot(quick_run):
+    """Editing the plotting code marks the figure for rerun, never the mesh it reads."""
+    planned = rules_planned_after_editing(quick_run, "plots/virtual_promastigote.py")
+    assert "virtual_promastigote_figure" in planned and "virtual_promastigote_mesh" not in planned
+
+
+def test_editing_the_phase_plane_plot_reruns_only_the_phase_plane_figures(quick_run):
+    planned = rules_planned_after_editing(quick_run, "plots/phase_plane.py")
+    assert set(planned) - LAST == {"phase_plane_figure"} and planned["phase_plane_figure"] == 5
+
+
+def test_editing_the_waveform_analysis_reruns_the_figures_it_computes(quick_run):
+    """video/analysis.py computes the spectrum and the fits behind Figs. 4b and 4c."""
+    planned = rules_planned_after_editing(quick_run, "video/analysis.py")
+    assert {"track_video", "fourier_spectrum_figure", "model_beat_figure", "beat_parameters_table"} <= set(planned)
+    assert not {"synthesise_video", "phase_plane_figure", "long_time_run"} & set(planned)
+
+
+def _imported_package_files(scripts):
+    """{script: package files (relative to the repository) in sys.modules after running the
+    script's top (its imports) in a fresh interpreter}: the closure as Python sees it, found
+    independently of the workflow's static reading of the source."""
+    probe = """
+import json, sys
+from pathlib import Path
+result = {}
+for script in sys.argv[1:]:
+    for name in [name for name in sys.modules if name.split(".")[0] == "leishsim"]:
+        del sys.modules[name]
+    try:
+        exec(compile(Path(script).read_text(), script, "exec"), {"__name__": "__main__"})
+    except NameError as error:  # the first use of the injected `snakemake` object
+        assert error.name == "snakemake", error
+    result[script] = sorted(str(Path(module.__file__).resolve()) for name, module in sys.modules.items()
+                            if name.split(".")[0] == "leishsim")
+print(json.dumps(result))
+"""
+    environment = {**os.environ, "PYTHONPATH": str(REPO / "workflow")}
+    run = subprocess.run([sys.executable, "-c", probe, *map(str, scripts)], capture_output=True, text=True,
+                         env=environment, cwd=REPO, check=True)
+    return {script: {str(p.relative_to(REPO)) for p in map(Path, files)}
+            for script, files in json.loads(run.stdout.splitlines()[-1]).items()}
+
+
+def test_every_rule_lists_exactly_the_package_modules_its_script_imports(tmp_path):
+    """Each job's inputs within the package are the files its script imports, directly or
+    through other package modules: every rule, the PDF and a user's video included."""
+    video = tmp_path / "own.avi"
+    video.write_bytes(b"")  # the dry run needs only its existence
+    own = tmp_path / "own.yaml"
+    own.write_text(yaml.safe_dump({"videos": [{"name": "own", "path": str(video), "fps": 200.0, "um_per_px": 0.2,
+                                               "condition": "x"}]}))
+    root = copy_workflow(tmp_path / "workflow")
+    run = snakemake("all", "results/paper/ms.pdf", "results/tables/user_videos.csv", "-n", "--configfile",
+                    "config/quick.yaml", str(own), cwd=root)
+    assert run.returncode == 0, run.stderr[-4000:]
+    scripts = {}
+    for smk in (REPO / "workflow" / "rules").glob("*.smk"):
+        for name, script in re.findall(r'^rule (\w+):\n(?:(?!rule ).*\n)*?    script:\n\s+"\.\./scripts/(\w+\.py)"',
+                                       smk.read_text(), re.MULTILINE):
+            scripts[name] = REPO / "workflow" / "scripts" / script
+    imported = _imported_package_files(sorted(set(scripts.values())))
+    jobs = re.findall(r"^rule (\w+):\n    input: (.*)$", run.stdout, re.MULTILINE)
+    jobs = [(name, inputs) for name, inputs in jobs if name != "all"]
+    assert {name for name, _ in jobs} == set(scripts)
+    for name, inputs in jobs:
+        listed = {path for path in inputs.split(", ") if path.startswith("workflow/leishsim/")}
+        assert listed == imported[str(scripts[name])], name
 
 
 def config_error(tmp_path, overrides):
@@ -136,13 +277,28 @@ def config_error(tmp_path, overrides):
 
 def test_unknown_config_key_is_named_before_any_job(tmp_path):
     message = config_error(tmp_path, {"swimmer": {"body_lenght": 1.0}})
-    assert "body_lenght" in message
+    assert "unknown config key 'body_lenght' under swimmer" in message and "body_length" in message
     assert "Job stats" not in message
+
+
+def test_unknown_top_level_key_is_named_in_a_few_lines(tmp_path):
+    """Not under a print of the whole schema and merged config."""
+    message = config_error(tmp_path, {"swimer": {"body_length": 1.0}})
+    assert "unknown config key 'swimer' at the top level" in message
+    assert "allowed keys there: beat," in message
+    assert len(message.splitlines()) < 12, message
+
+
+def test_a_beat_without_amplitude_is_refused(tmp_path):
+    """It would give a motionless cell and an all-zero phase plane without a word."""
+    message = config_error(tmp_path, {"beat": {"amplitude": 0}})
+    assert "config key beat.amplitude = 0" in message and "allowed: number, > 0" in message
+    assert len(message.splitlines()) < 12, message
 
 
 def test_ill_typed_config_key_is_named_before_any_job(tmp_path):
     message = config_error(tmp_path, {"swimmer": {"body_subdivisions": "two"}})
-    assert "body_subdivisions" in message and "integer" in message
+    assert "config key swimmer.body_subdivisions = \"two\"" in message and "allowed: integer" in message
     assert "Job stats" not in message
 
 

@@ -1,7 +1,9 @@
-# Shared by every rules file: the job environment and the package sources that
-# solver rules list as inputs, so that editing a solver reruns what depends on it.
+# Shared by every rules file: the job environment and the package sources that each
+# rule lists as inputs, so that editing a module reruns exactly what depends on it.
 import os
 from pathlib import Path
+
+from leishsim.import_closure import import_closure
 
 REPOSITORY = Path(workflow.basedir)
 PACKAGE = REPOSITORY / "workflow" / "leishsim"
@@ -17,17 +19,12 @@ os.environ.update(
 os.environ.setdefault("NUMBA_CACHE_DIR", str(REPOSITORY / ".cache" / "numba"))
 
 
-def package_sources(*parts):
-    """The package's Python files that a rule's results depend on, as relative paths.
-
-    Each part is a subpackage ("stokes") or a module ("analysis/solver_validation.py").
-    """
-    files = [PACKAGE / "__init__.py", PACKAGE / "io.py", PACKAGE / "runtime.py"]
-    for part in parts:
-        path = PACKAGE / part
-        files.extend([path] if part.endswith(".py") else sorted(path.rglob("*.py")))
-    return [str(f.relative_to(REPOSITORY)) for f in files]
-
+def script_sources(script):
+    """The package files that the rule's script (a file of workflow/scripts/) imports,
+    directly or through other package modules, as paths relative to the repository:
+    computed from the source text when the workflow is parsed, never kept by hand."""
+    closure = import_closure(REPOSITORY / "workflow" / "scripts" / script, PACKAGE)
+    return [str(path.relative_to(REPOSITORY)) for path in closure]
 
 
 # Report categories (snakemake --report): the study's sections, in its order.

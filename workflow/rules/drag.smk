@@ -3,7 +3,7 @@
 
 rule drag_difference:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "analysis/drag.py"),
+        sources=script_sources("drag_difference.py"),
     output:
         "results/drag/drag_difference.parquet",
     params:
@@ -22,8 +22,8 @@ rule drag_difference:
 
 rule drag_difference_table:
     input:
-        rules.drag_difference.output[0],
-        sources=package_sources("analysis/drag.py"),
+        drag=rules.drag_difference.output[0],
+        sources=script_sources("drag_difference_table.py"),
     output:
         csv=report(
             "results/tables/drag_difference.csv",
@@ -47,7 +47,7 @@ rule drag_difference_table:
 # The study's Figs. 3 and 5: the configuration (h, θ), and the two halves' axial drag there.
 rule drag_illustration:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "analysis/drag.py"),
+        sources=script_sources("drag_illustration.py"),
     output:
         "results/drag/cumulative_axial_drag.parquet",
     params:
@@ -68,7 +68,7 @@ rule configuration_figure:
     input:
         drag=rules.drag_illustration.output[0],
         mesh=rules.virtual_promastigote_mesh.output[0],
-        sources=package_sources("plots/configuration.py", "plots/virtual_promastigote.py"),
+        sources=script_sources("configuration_figure.py"),
     output:
         report(
             "results/figures/configuration_and_drag.pdf",

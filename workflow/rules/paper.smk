@@ -39,7 +39,7 @@ PAPER_FIGURES = [
 rule paper_values:
     input:
         tables=[path for path, _ in PAPER_TABLES.values()],
-        sources=package_sources("manuscript.py"),
+        sources=script_sources("paper_values.py"),
     output:
         "results/paper/values.tex",
     params:
@@ -65,7 +65,7 @@ rule manuscript:
             rules.drag_difference_table.output.tex,
             rules.long_time_summary.output.tex,
         ],
-        sources=package_sources("manuscript.py"),
+        sources=script_sources("manuscript.py"),
     output:
         "results/paper/ms.pdf",
     log:

@@ -10,7 +10,7 @@ wildcard_constraints:
 
 rule phase_plane_chunk:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/phase_plane.py"),
+        sources=script_sources("phase_plane_chunk.py"),
     output:
         "results/phase_planes/{plane}/theta_{column}.parquet",
     params:
@@ -32,7 +32,8 @@ rule phase_plane_chunk:
 
 rule phase_plane:
     input:
-        phase_plane_chunks,
+        chunks=phase_plane_chunks,
+        sources=script_sources("phase_plane_merge.py"),
     output:
         "results/phase_planes/{plane}.parquet",
     log:
@@ -46,7 +47,7 @@ rule phase_plane:
 rule phase_portrait:
     input:
         field=rules.phase_plane.output[0],
-        sources=package_sources("analysis/phase_portrait.py"),
+        sources=script_sources("phase_portrait.py"),
     output:
         trajectories="results/phase_planes/{plane}_trajectories.parquet",
         fixed_points="results/phase_planes/{plane}_fixed_points.parquet",
@@ -67,7 +68,7 @@ rule phase_plane_figure:
         field=rules.phase_plane.output[0],
         trajectories=rules.phase_portrait.output.trajectories,
         fixed_points=rules.phase_portrait.output.fixed_points,
-        sources=package_sources("plots/phase_plane.py", "analysis/phase_portrait.py"),
+        sources=script_sources("phase_plane_figure.py"),
     output:
         report(
             "results/figures/phase_plane_{plane}.pdf",
@@ -90,7 +91,7 @@ rule phase_plane_summary:
         fields=expand(rules.phase_plane.output[0], plane=PHASE_PLANES),
         trajectories=expand(rules.phase_portrait.output.trajectories, plane=PHASE_PLANES),
         fixed_points=expand(rules.phase_portrait.output.fixed_points, plane=PHASE_PLANES),
-        sources=package_sources("analysis/phase_portrait.py"),
+        sources=script_sources("phase_plane_summary.py"),
     output:
         report(
             "results/tables/phase_planes.csv",

@@ -8,7 +8,7 @@ wildcard_constraints:
 
 rule sweep_member:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/runs.py"),
+        sources=script_sources("long_time_run.py"),
     output:
         "results/sweeps/{sweep}/{member}.parquet",
     params:
@@ -16,6 +16,8 @@ rule sweep_member:
         beat=config["beat"],
         run=lambda wildcards: sweep_run(wildcards.sweep, wildcards.member),
         steps_per_beat=config["long_time"]["steps_per_beat"],
+        checkpoint="results/checkpoints/sweeps/{sweep}/{member}.parquet",
+        checkpoint_beats=config["long_time"]["checkpoint_beats"],
     threads: 1
     log:
         "results/logs/sweeps/{sweep}/{member}.log",
@@ -30,8 +32,7 @@ rule sweep_member:
 rule sweep_figure:
     input:
         members=lambda wildcards: sweep_members(wildcards.sweep),
-        sources=package_sources("plots/long_time.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
-                                "analysis/runs.py"),
+        sources=script_sources("sweep_figure.py"),
     output:
         report(
             "results/figures/sweep_{sweep}.pdf",

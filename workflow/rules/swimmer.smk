@@ -3,7 +3,7 @@
 
 rule virtual_promastigote_mesh:
     input:
-        sources=package_sources("geometry", "swimmer"),
+        sources=script_sources("virtual_promastigote_mesh.py"),
     output:
         "results/meshes/virtual_promastigote.parquet",
     params:
@@ -19,7 +19,7 @@ rule virtual_promastigote_mesh:
 rule virtual_promastigote_figure:
     input:
         mesh=rules.virtual_promastigote_mesh.output[0],
-        sources=package_sources("plots/virtual_promastigote.py"),
+        sources=script_sources("virtual_promastigote_figure.py"),
     output:
         report(
             "results/figures/virtual_promastigote.png",

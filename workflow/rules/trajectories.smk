@@ -3,7 +3,7 @@
 
 rule free_swimming:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "dynamics"),
+        sources=script_sources("free_swimming.py"),
     output:
         "results/trajectories/free_swimming.parquet",
     params:
@@ -24,11 +24,10 @@ rule free_swimming:
 rule free_swimming_movie:
     input:
         trajectory=rules.free_swimming.output[0],
-        sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
-                                "analysis/runs.py"),
+        sources=script_sources("trajectory_movie.py"),
     output:
         report(
-            "results/movies/free_swimming.mp4",
+            "results/movies/free_swimming.webm",
             caption="../report/free_swimming_movie.rst",
             category=METHODS_SWIMMER,
         ),
@@ -53,7 +52,7 @@ wildcard_constraints:
 
 rule long_time_run:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/runs.py"),
+        sources=script_sources("long_time_run.py"),
     output:
         "results/trajectories/{run}.parquet",
     params:
@@ -61,6 +60,8 @@ rule long_time_run:
         beat=config["beat"],
         run=lambda wildcards: LONG_TIME_RUNS[wildcards.run],
         steps_per_beat=config["long_time"]["steps_per_beat"],
+        checkpoint="results/checkpoints/trajectories/{run}.parquet",
+        checkpoint_beats=config["long_time"]["checkpoint_beats"],
     threads: 1
     log:
         "results/logs/trajectories/{run}.log",
@@ -75,11 +76,10 @@ rule long_time_run:
 rule long_time_movie:
     input:
         trajectory=rules.long_time_run.output[0],
-        sources=package_sources("plots/movie.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
-                                "analysis/runs.py"),
+        sources=script_sources("trajectory_movie.py"),
     output:
         report(
-            "results/movies/{run}.mp4",
+            "results/movies/{run}.webm",
             caption="../report/long_time_movie.rst",
             category=RESULTS_FORCE,
             labels={"run": "{run}"},
@@ -98,8 +98,7 @@ rule long_time_movie:
 rule long_time_figure:
     input:
         runs=long_time_runs(config["long_time"]["trajectory_figure"]),
-        sources=package_sources("plots/long_time.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
-                                "analysis/runs.py"),
+        sources=script_sources("long_time_figure.py"),
     output:
         report(
             "results/figures/long_time_trajectory.pdf",
@@ -118,8 +117,7 @@ rule long_time_figure:
 
 rule beat_plane_tilt_rates:
     input:
-        sources=package_sources("stokes", "geometry", "swimmer", "dynamics", "analysis/beat_plane.py",
-                                "analysis/phase_plane.py", "analysis/runs.py"),
+        sources=script_sources("beat_plane_tilt_rates.py"),
     output:
         "results/trajectories/beat_plane_tilt_rates.parquet",
     params:
@@ -144,8 +142,7 @@ rule beat_plane_alignment_figure:
     input:
         runs=long_time_runs(config["long_time"]["alignment_figure"]),
         rates=rules.beat_plane_tilt_rates.output[0],
-        sources=package_sources("plots/long_time.py", "plots/virtual_promastigote.py", "analysis/long_time.py",
-                                "analysis/runs.py"),
+        sources=script_sources("beat_plane_alignment_figure.py"),
     output:
         report(
             "results/figures/beat_plane_alignment.pdf",
@@ -166,7 +163,7 @@ rule long_time_summary:
     input:
         runs=long_time_runs(LONG_TIME_RUNS),
         sweeps=[member for sweep in SWEEPS for member in sweep_members(sweep)],
-        sources=package_sources("analysis/long_time.py", "analysis/runs.py"),
+        sources=script_sources("long_time_summary.py"),
     output:
         csv=report(
             "results/tables/long_time.csv",

@@ -4,7 +4,7 @@
 
 rule solver_validation:
     input:
-        sources=package_sources("stokes", "geometry", "analysis/solver_validation.py"),
+        sources=script_sources("solver_validation.py"),
     output:
         "results/validation/solver_cases.parquet",
     params:
@@ -22,7 +22,7 @@ rule solver_validation:
 
 rule solver_convergence:
     input:
-        sources=package_sources("stokes", "geometry", "analysis/solver_validation.py"),
+        sources=script_sources("solver_convergence.py"),
     output:
         "results/validation/solver_convergence.parquet",
     params:
@@ -40,7 +40,8 @@ rule solver_convergence:
 
 rule solver_validation_table:
     input:
-        rules.solver_validation.output[0],
+        cases=rules.solver_validation.output[0],
+        sources=script_sources("solver_validation_table.py"),
     output:
         report(
             "results/tables/solver_validation.csv",
@@ -57,8 +58,8 @@ rule solver_validation_table:
 
 rule solver_convergence_figure:
     input:
-        rules.solver_convergence.output[0],
-        sources=package_sources("plots/convergence.py", "analysis/solver_validation.py"),
+        convergence=rules.solver_convergence.output[0],
+        sources=script_sources("solver_convergence_figure.py"),
     output:
         report(
             "results/figures/solver_convergence.png",

@@ -4,7 +4,7 @@
 
 rule synthesise_video:
     input:
-        sources=package_sources("video/synth.py", "video/population.py", "video/io.py", "swimmer/beat.py"),
+        sources=script_sources("synthesise_video.py"),
     output:
         video="results/videos/{condition}/{cell}.avi",
         truth="results/videos/{condition}/{cell}_truth.parquet",
@@ -25,10 +25,12 @@ rule track_video:
     input:
         video="results/videos/{condition}/{cell}.avi",
         truth="results/videos/{condition}/{cell}_truth.parquet",
-        sources=package_sources("video/track.py", "video/analysis.py", "video/io.py"),
+        sources=script_sources("track_video.py"),
     output:
         beat="results/tracking/{condition}/{cell}_beat.parquet",
         waveform="results/tracking/{condition}/{cell}_waveform.parquet",
+        spectrum="results/tracking/{condition}/{cell}_spectrum.parquet",
+        fits="results/tracking/{condition}/{cell}_fits.parquet",
     wildcard_constraints:
         condition=CONDITION_PATTERN,
         cell=r"cell_\d{3}",
@@ -43,10 +45,12 @@ rule track_video:
 rule track_user_video:
     input:
         video=lambda wildcards: USER_VIDEOS[wildcards.name]["path"],
-        sources=package_sources("video/track.py", "video/analysis.py", "video/io.py"),
+        sources=script_sources("track_video.py"),
     output:
         beat="results/tracking/user/{name}_beat.parquet",
         waveform="results/tracking/user/{name}_waveform.parquet",
+        spectrum="results/tracking/user/{name}_spectrum.parquet",
+        fits="results/tracking/user/{name}_fits.parquet",
     params:
         video=lambda wildcards: USER_VIDEOS[wildcards.name],
     log:
@@ -59,7 +63,8 @@ rule track_user_video:
 
 rule user_videos_table:
     input:
-        [f"results/tracking/user/{name}_beat.parquet" for name in USER_VIDEOS],
+        tracked=[f"results/tracking/user/{name}_beat.parquet" for name in USER_VIDEOS],
+        sources=script_sources("user_videos_table.py"),
     output:
         report(
             "results/tables/user_videos.csv",
@@ -78,7 +83,8 @@ rule user_videos_table:
 
 rule beat_parameters_table:
     input:
-        tracked("default"),
+        tracked=tracked("default"),
+        sources=script_sources("beat_parameters_table.py"),
     output:
         csv=report(
             "results/tables/beat_parameters.csv",
@@ -98,7 +104,7 @@ rule tracking_accuracy:
     input:
         tracked=[path for condition in config["video"]["conditions"] for path in tracked(condition)],
         truth=[path for condition in config["video"]["conditions"] for path in truths(condition)],
-        sources=package_sources("video/summary.py"),
+        sources=script_sources("tracking_accuracy.py"),
     output:
         report(
             "results/tables/tracking_accuracy.csv",
@@ -115,9 +121,9 @@ rule tracking_accuracy:
 
 rule fourier_spectrum_figure:
     input:
-        waveform=f"{SAMPLE_CELL}_waveform.parquet",
+        spectrum=f"{SAMPLE_CELL}_spectrum.parquet",
         beat=f"{SAMPLE_CELL}_beat.parquet",
-        sources=package_sources("plots/beat.py"),
+        sources=script_sources("fourier_spectrum_figure.py"),
     output:
         report(
             "results/figures/fourier_spectrum.png",
@@ -137,8 +143,8 @@ rule fourier_spectrum_figure:
 rule model_beat_figure:
     input:
         waveform=f"{SAMPLE_CELL}_waveform.parquet",
-        beat=f"{SAMPLE_CELL}_beat.parquet",
-        sources=package_sources("plots/beat.py"),
+        fits=f"{SAMPLE_CELL}_fits.parquet",
+        sources=script_sources("model_beat_figure.py"),
     output:
         report(
             "results/figures/model_beat_vs_data.png",
@@ -158,7 +164,7 @@ rule model_beat_figure:
 rule video_frames_figure:
     input:
         confined=["results/videos/default/cell_000.avi", "results/videos/default/cell_001.avi"],
-        sources=package_sources("plots/beat.py", "video/synth.py"),
+        sources=script_sources("video_frames_figure.py"),
     output:
         report(
             "results/figures/video_frames.png",

@@ -9,7 +9,7 @@ additionalProperties: false
 required: [swimmer, beat, free_swimming, drag_difference, phase_planes, long_time, sweeps, video, videos, validation, figures]
 properties:
   swimmer:
-    description: Geometry and surface mesh of the virtual promastigote (cell frame, DESIGN.md §2).
+    description: Geometry and surface mesh of the virtual promastigote (the cell frame of workflow/leishsim/README.md).
     type: object
     additionalProperties: false
     required: [body_length, body_diameter, flagellum_length, flagellum_diameter,
@@ -68,16 +68,16 @@ properties:
         default: 1
   beat:
     description: >
-      The planar single-sine beat x2 = A[sin(2πξ/λ ± 2πft) − sin(±2πft)] (DESIGN.md §2), in
+      The planar single-sine beat x2 = A[sin(2πξ/λ ± 2πft) − sin(±2πft)] (workflow/leishsim/README.md), in
       units of 10 µm and 0.1 s.
     type: object
     additionalProperties: false
     required: [amplitude, wavelength, frequency, mode]
     properties:
       amplitude:
-        description: Amplitude A of the wave.
+        description: Amplitude A of the wave (positive; with none the cell does not swim).
         type: number
-        minimum: 0
+        exclusiveMinimum: 0
         default: 0.18
       wavelength:
         description: Wavelength λ along x1.
@@ -95,7 +95,7 @@ properties:
         enum: [puller, pusher]
         default: puller
   free_swimming:
-    description: Free swimming in the bulk (results/movies/free_swimming.mp4, Supplementary Movie 1).
+    description: Free swimming in the bulk (results/movies/free_swimming.webm, Supplementary Movie 1).
     type: object
     additionalProperties: false
     required: [beats, steps_per_beat, movie_fps]
@@ -119,7 +119,7 @@ properties:
     description: >
       Table 1 of Walker et al. (2019), results/tables/drag_difference.{csv,tex}: the percentage
       by which the axial drag on the wall-facing half of the translating cell (flagellum straight)
-      exceeds that on the bulk-facing half (DESIGN.md §2).
+      exceeds that on the bulk-facing half (workflow/leishsim/README.md).
     type: object
     additionalProperties: false
     required: [h, theta_over_pi, body_lengths, body_length_theta_over_pi]
@@ -224,13 +224,22 @@ properties:
       points in results/tables/long_time.csv.
     type: object
     additionalProperties: false
-    required: [steps_per_beat, runs, trajectory_figure, alignment_figure, alignment_rates, movies, movie_fps]
+    required: [steps_per_beat, checkpoint_beats, runs, trajectory_figure, alignment_figure, alignment_rates, movies,
+               movie_fps]
     properties:
       steps_per_beat:
         description: Largest Heun step as a fraction of the beat period (the step shrinks near the wall).
         type: integer
         minimum: 2
         default: 20
+      checkpoint_beats:
+        description: >
+          A long-time run or sweep value saves its trajectory so far under results/checkpoints/
+          every this many beat periods; a job killed and started again with the same parameters
+          and code resumes from it (the trajectory is the uninterrupted one, row for row).
+        type: number
+        exclusiveMinimum: 0
+        default: 2
       runs:
         description: The runs by name.
         type: object
@@ -269,7 +278,7 @@ properties:
             items: {type: number, exclusiveMinimum: 0}
             minItems: 1
       movies:
-        description: Runs rendered as results/movies/<run>.mp4.
+        description: Runs rendered as results/movies/<run>.webm.
         type: array
         items: {type: string}
       movie_fps:

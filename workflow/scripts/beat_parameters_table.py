@@ -7,7 +7,7 @@ from leishsim.runtime import snakemake_job
 from leishsim.video.summary import population_summary, summary_latex
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
-    beats = pd.concat([read_table(path)[0] for path in snakemake.input], ignore_index=True)
+    beats = pd.concat([read_table(path)[0] for path in snakemake.input.tracked], ignore_index=True)
     summary = population_summary(beats)
     print(summary.to_string())
     summary.to_csv(snakemake.output.csv, index=False, float_format="%.4g")

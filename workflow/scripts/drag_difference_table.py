@@ -8,7 +8,7 @@ from leishsim.io import read_table
 from leishsim.runtime import snakemake_job
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
-    table, _ = read_table(snakemake.input[0])
+    table, _ = read_table(snakemake.input.drag)
     with_published(table).to_csv(snakemake.output.csv, index=False, float_format="%.6g")
     published_comparison(table).to_csv(snakemake.output.comparison, index=False, float_format="%.6g")
     Path(snakemake.output.tex).write_text(drag_table_latex(table))

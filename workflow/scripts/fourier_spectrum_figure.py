@@ -1,12 +1,12 @@
-"""Fig. 4b: the temporal Fourier power spectrum along the flagellum of a sample cell."""
+"""Fig. 4b: the stored Fourier power spectrum of a sample cell, the one its frequency came from."""
 
 from leishsim.io import read_table
 from leishsim.plots.beat import plot_fourier_spectrum
 from leishsim.runtime import snakemake_job
-from leishsim.video.analysis import waveform_spectrum
+from leishsim.video.analysis import spectrum_from_table
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
-    waveform, provenance = read_table(snakemake.input.waveform)
-    frequencies, arclengths, power = waveform_spectrum(waveform, provenance["parameters"]["fps"])
-    figure = plot_fourier_spectrum(frequencies, arclengths, power)
+    spectrum, _ = read_table(snakemake.input.spectrum)
+    beat, _ = read_table(snakemake.input.beat)
+    figure = plot_fourier_spectrum(*spectrum_from_table(spectrum), frequency=float(beat["frequency_hz"].iloc[0]))
     figure.savefig(snakemake.output[0], dpi=snakemake.params.dpi, metadata={"Software": None})

@@ -7,11 +7,11 @@ from leishsim.runtime import snakemake_job
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     frames, parameters = [], None
-    for path in snakemake.input:
+    for path in snakemake.input.chunks:
         frame, provenance = read_table(path)
         shared = {k: v for k, v in provenance["parameters"].items() if k != "theta"}
         if parameters is not None and shared != parameters:
-            raise ValueError(f"{path} was computed with other parameters than {snakemake.input[0]}")
+            raise ValueError(f"{path} was computed with other parameters than {snakemake.input.chunks[0]}")
         parameters = shared
         frames.append(frame)
     write_table(pd.concat(frames), snakemake.output[0], sort_by=["h", "theta"], parameters=parameters)

@@ -1,11 +1,12 @@
-"""Track one video and measure its beat: a one-row parameter table and the run's waveforms."""
+"""Track one video and measure its beat: a one-row parameter table, and the run's waveforms,
+the spectrum its frequency was taken from and the per-frame sine fits (Figs. 4b, 4c)."""
 
 import numpy as np
 import pandas as pd
 
 from leishsim.io import read_table, write_table
 from leishsim.runtime import snakemake_job
-from leishsim.video.analysis import BeatAnalysis, TrackingFailure, analyse_video
+from leishsim.video.analysis import TABLE_ORDER, BeatAnalysis, TrackingFailure, analyse_video, tracking_tables
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     if "truth" in snakemake.input.keys():
@@ -20,15 +21,15 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     except TrackingFailure as failure:
         # a measurement outcome, not a broken input: the cell counts as not analysed
         print(f"not analysed: {failure}")
+        analysis = None
         beat = pd.DataFrame([{"condition": condition, "cell": name, "status": f"not analysed: {failure}",
                               **{key: np.nan for key in BeatAnalysis.PARAMETERS}}])
-        waveform = pd.DataFrame({"frame": [], "index": [], "x1_um": [], "x2_um": []})
     else:
         print(analysis.parameters())
         beat = pd.DataFrame([{"condition": condition, "cell": name, "status": "analysed", **analysis.parameters()}])
-        waveform = pd.concat([
-            pd.DataFrame({"frame": k, "index": range(len(w)), "x1_um": w[:, 0], "x2_um": w[:, 1]})
-            for k, w in enumerate(analysis.waveforms)])
     settings = {"video": str(snakemake.input.video), "fps": imaging["fps"], "um_per_px": imaging["um_per_px"]}
     write_table(beat, snakemake.output.beat, parameters=settings)
-    write_table(waveform, snakemake.output.waveform, parameters=settings, sort_by=["frame", "index"])
+    tables = tracking_tables(analysis)
+    for table, path in [("waveform", snakemake.output.waveform), ("spectrum", snakemake.output.spectrum),
+                        ("fits", snakemake.output.fits)]:
+        write_table(tables[table], path, parameters=settings, sort_by=TABLE_ORDER[table])

@@ -3,7 +3,7 @@
 from leishsim.analysis.long_time import lab_parts
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
-from leishsim.plots.movie import render_frames, write_mp4
+from leishsim.plots.movie import render_frames, write_webm
 from leishsim.runtime import snakemake_job
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
@@ -14,4 +14,4 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     meshes = [lab_parts(cell, row) for _, row in trajectory.iterrows()]
     paths = [positions[: k + 1] for k in range(len(trajectory))]
     frames = render_frames(meshes, paths, wall=params.wall)
-    write_mp4(frames, snakemake.output[0], fps=params.fps)
+    write_webm(frames, snakemake.output[0], fps=params.fps)

@@ -21,6 +21,7 @@ import pandas as pd
 
 from leishsim.analysis.phase_plane import averaging_error, contact_height, phase_times
 from leishsim.dynamics.velocity import instantaneous_velocity
+from leishsim.progress import Progress
 from leishsim.swimmer.frames import tilted_orientation
 
 COLUMNS = ("theta", "theta_over_pi", "h", "tilt", "min_gap", "masked", "tilt_rate", "tilt_rate_error")
@@ -57,8 +58,11 @@ def tilt_rate_table(swimmer, theta_values, h_values, tilt, *, n_phases, contact_
     NaN), as in :func:`~leishsim.analysis.phase_plane.phase_plane_chunk`. Angles in
     radians, rates in radians per unit time (0.1 s). DataFrame with :data:`COLUMNS`.
     """
+    theta_values, h_values = np.asarray(theta_values, dtype=float), np.asarray(h_values, dtype=float)
+    progress = Progress(f"tilt rates at tilt {tilt / np.pi:.4g}π", theta_values.size * h_values.size,
+                        unit="configurations")
     rows = []
-    for theta in np.asarray(theta_values, dtype=float):
+    for theta in theta_values:
         edge = contact_height(swimmer, theta, n_phases=4 * n_phases, tilt=tilt)
         for h in np.asarray(h_values, dtype=float):
             row = {"theta": theta, "theta_over_pi": theta / np.pi, "h": h, "tilt": float(tilt), "min_gap": h - edge,
@@ -68,4 +72,6 @@ def tilt_rate_table(swimmer, theta_values, h_values, tilt, *, n_phases, contact_
                 row["tilt_rate"] = float(samples.mean())
                 row["tilt_rate_error"] = float(averaging_error(samples))
             rows.append(row)
+            progress.update(len(rows), theta_over_pi=float(theta / np.pi), h=float(h))
+    progress.finish(len(rows))
     return pd.DataFrame(rows, columns=list(COLUMNS))

@@ -1,6 +1,6 @@
 """Drag difference between the wall-facing and bulk-facing halves of a translating cell (Table 1).
 
-Walker et al. (2019), §3.2 and Table 1; convention in DESIGN.md §2. The cell, with its
+Walker et al. (2019), §3.2 and Table 1; convention in the package conventions (README.md). The cell, with its
 flagellum straight, is held in the phase-plane configuration (h, θ) of
 :mod:`leishsim.swimmer.frames` and translated rigidly at unit speed along its x1 axis,
 without rotation. Its surface is split by the plane through x0 spanned by x1 and the
@@ -18,6 +18,7 @@ section in the cutting plane, whose normal is ±m ⟂ x1, so ∫_half n·x1 dS =
 does not depend on that choice.
 """
 
+import logging
 from typing import NamedTuple
 
 import numpy as np
@@ -26,11 +27,14 @@ from numba import njit
 
 from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import TriangleMesh, merge
+from leishsim.progress import Progress
 from leishsim.stokes.assembly import element_geometry, element_point
 from leishsim.stokes.quadrature import triangle_rule
 from leishsim.stokes.solve import SingleLayer, solve_dense
 from leishsim.swimmer import Morphology
 from leishsim.swimmer.frames import planar_configuration
+
+log = logging.getLogger(__name__)
 
 #: Subdivision depth of the elements that the cutting plane crosses: the part of a
 #: crossed leaf assigned to the wrong side shrinks by half per level.
@@ -192,7 +196,9 @@ def drag_difference(h, theta, *, body_length=1.1, morphology=None, quadrature=No
     return 100.0 * (wall_side - bulk_side) / bulk_side
 
 
-TABLE_COLUMNS = ("part", "h", "theta_over_pi", "body_length", "min_gap", "drag_difference")
+TABLE_COLUMNS = ("part", "h", "theta_over_pi", "body_length", "min_gap", "drag_difference", "status")
+#: ``status`` of a grid cell: computed, or left out because the straight cell crosses the wall.
+COMPUTED, INSIDE_THE_WALL = "computed", "inside the wall"
 
 
 def drag_difference_table(settings, *, morphology=None, quadrature=None):
@@ -202,22 +208,29 @@ def drag_difference_table(settings, *, morphology=None, quadrature=None):
     ``body_length_theta_over_pi``. Part "angle" varies θ at the morphology's body length,
     part "body length" varies the body at θ = ``body_length_theta_over_pi`` π. A
     configuration whose straight cell reaches the wall (``min_gap`` ≤ 0) has a NaN drag
-    difference. Returns a DataFrame with :data:`TABLE_COLUMNS`.
+    difference and ``status`` "inside the wall", and is logged as a warning. Returns a
+    DataFrame with :data:`TABLE_COLUMNS`.
     """
     morphology = Morphology() if morphology is None else morphology
     cases = [("angle", h, t, morphology.body_length) for h in settings["h"] for t in settings["theta_over_pi"]]
     cases += [("body length", h, settings["body_length_theta_over_pi"], length)
               for h in settings["h"] for length in settings["body_lengths"]]
+    progress = Progress("drag-difference table", len(cases), unit="cells")
     rows = []
     for part, h, theta_over_pi, length in cases:
         scaled = morphology.with_body_scaled(length / morphology.body_length)
         mesh = straight_cell(h, np.pi * theta_over_pi, scaled)
         gap = minimum_gap(mesh)
-        value = np.nan
+        value, status = np.nan, INSIDE_THE_WALL
         if gap > 0:
-            value = drag_difference(h, np.pi * theta_over_pi, body_length=length, morphology=morphology,
-                                    quadrature=quadrature)
-        rows.append((part, float(h), float(theta_over_pi), float(length), float(gap), value))
+            value, status = drag_difference(h, np.pi * theta_over_pi, body_length=length, morphology=morphology,
+                                            quadrature=quadrature), COMPUTED
+        else:
+            log.warning("drag_difference: at h = %g, θ = %gπ, body length %g the straight cell reaches %.3g "
+                        "into the wall; the cell is marked '%s'", h, theta_over_pi, length, -gap, INSIDE_THE_WALL)
+        rows.append((part, float(h), float(theta_over_pi), float(length), float(gap), value, status))
+        progress.update(len(rows))
+    progress.finish(len(rows))
     return pd.DataFrame(rows, columns=list(TABLE_COLUMNS))
 
 

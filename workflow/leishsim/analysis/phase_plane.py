@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
+from leishsim.progress import Progress
 from leishsim.swimmer import VirtualPromastigote
 from leishsim.swimmer.frames import planar_configuration, tilted_orientation
 
@@ -85,8 +86,10 @@ def phase_plane_chunk(swimmer, h_values, theta, *, n_phases, contact_gap, quadra
     velocities NaN) and not solved. Returns a DataFrame with :data:`COLUMNS`, one row per h.
     """
     edge = contact_height(swimmer, theta, n_phases=4 * n_phases)
+    h_values = np.asarray(h_values, dtype=float)
+    progress = Progress(f"phase-plane column θ = {theta / np.pi:.4g}π", len(h_values), unit="heights")
     rows = []
-    for h in np.asarray(h_values, dtype=float):
+    for h in h_values:
         row = {"h": h, "theta": float(theta), "min_gap": h - edge, "masked": bool(h - edge < contact_gap),
                "hdot": np.nan, "thetadot": np.nan, "hdot_error": np.nan, "thetadot_error": np.nan}
         if not row["masked"]:
@@ -94,6 +97,8 @@ def phase_plane_chunk(swimmer, h_values, theta, *, n_phases, contact_gap, quadra
             row["hdot"], row["thetadot"] = samples.mean(axis=0)
             row["hdot_error"], row["thetadot_error"] = averaging_error(samples)
         rows.append(row)
+        progress.update(len(rows), h=float(h), masked=row["masked"])
+    progress.finish(len(rows))
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
 

@@ -29,12 +29,13 @@ def run_swimmer(swimmer, beat, run):
     return VirtualPromastigote(morphology, cell.beat)
 
 
-def simulate_run(cell, run, *, steps_per_beat):
+def simulate_run(cell, run, *, steps_per_beat, checkpoint=None):
     """Simulate a run spec from (θ/π, h, tilt/π) for ``beats`` periods: a trajectory table.
 
     The step is at most T/steps_per_beat and shrinks with the gap (StepControl); a
     positive ``wall_force`` is the strength g of the repulsive force (range 0.02), zero
-    means none, and the run then stops at contact.
+    means none, and the run then stops at contact. ``checkpoint``: a
+    :class:`~leishsim.dynamics.checkpoint.Checkpoint` to resume from and save to.
     """
     x0 = np.array([run["h"], 0.0, 0.0])
     orientation = tilted_orientation(np.pi * run["theta_over_pi"], np.pi * run.get("tilt_over_pi", 0.0))
@@ -42,7 +43,7 @@ def simulate_run(cell, run, *, steps_per_beat):
     control = StepControl(max_step=max_step, min_step=max_step / 1000.0)
     force = WallForce(run["wall_force"]) if run["wall_force"] > 0 else None
     return simulate(cell, x0=x0, orientation=orientation, duration=run["beats"] * cell.period,
-                    control=control, wall=True, wall_force=force)
+                    control=control, wall=True, wall_force=force, checkpoint=checkpoint)
 
 
 def swimmer_of(parameters):

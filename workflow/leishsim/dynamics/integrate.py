@@ -16,8 +16,14 @@ trial state whose gap falls below ``contact_gap`` is refused and the step halved
 Δt_min; if that too is refused, the run ends with status "contact" at the last accepted
 state, before any surface point can cross the wall. With the force, a trial state through
 the wall is refused and the step halved until one is accepted.
+
+A long run logs its progress every few seconds (:class:`leishsim.progress.Progress`) and,
+given a :class:`~leishsim.dynamics.checkpoint.Checkpoint`, saves its table every few beats
+and resumes from the saved state, row for row the uninterrupted trajectory.
 """
 
+import logging
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,8 +31,9 @@ import pandas as pd
 
 from leishsim.dynamics.rotations import nearest_rotation, rotation_from_vector
 from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
+from leishsim.progress import Progress
 
-STATUSES = ("running", "completed", "contact")
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -65,13 +72,15 @@ def _row(swimmer, t, x0, orientation, gap, step, status):
 
 
 def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_force=None, t0=0.0,
-             quadrature=None):
+             quadrature=None, checkpoint=None):
     """Integrate the swimmer from (x0, orientation) at t0 for ``duration``: a trajectory table.
 
     Columns: t, x0_1..x0_3, q_11..q_33 (the rotation Q row by row), min_gap (lowest
     x̂1 of the surface; +inf without a wall), step (the Δt that led to the row), beat_phase
     (fraction of the cycle) and status ("running", and on the last row "completed" or
-    "contact").
+    "contact"). With a ``checkpoint`` whose saved table belongs to these parameters, the
+    run goes on from its last row; the table is saved every ``checkpoint.every`` time units.
+    The caller removes the checkpoint once the table is safely written.
     """
     x = np.asarray(x0, dtype=float).copy()
     Q = nearest_rotation(np.asarray(orientation, dtype=float))
@@ -99,8 +108,21 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
         new_gap = gap_of(t + dt, x_new, Q_new)
         return (x_new, Q_new, new_gap) if admissible(new_gap) else None
 
-    gap = gap_of(t, x, Q)
-    rows = [_row(swimmer, t, x, Q, gap, 0.0, "running")]
+    saved = checkpoint.load() if checkpoint is not None else None
+    if saved is None:
+        gap = gap_of(t, x, Q)
+        rows = [_row(swimmer, t, x, Q, gap, 0.0, "running")]
+    else:
+        rows = saved.to_dict("records")
+        t, x, Q = trajectory_state(rows[-1])
+        gap = rows[-1]["min_gap"]
+        log.info("resumed from checkpoint %s at t = %.6g (%d steps done)", checkpoint.path, t, len(rows) - 1)
+
+    def next_save(time):
+        return math.inf if checkpoint is None else (math.floor((time - t0) / checkpoint.every) + 1) * checkpoint.every + t0
+
+    save_at = next_save(t)
+    progress = Progress("trajectory", duration, unit="time units")
     status = "completed"
     while t < end - 1e-12 * max(1.0, abs(end)) and status == "completed":
         U, W = velocity(t, x, Q)
@@ -120,7 +142,12 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
             t = t + dt
             x, Q, gap = state
             rows.append(_row(swimmer, t, x, Q, gap, dt, "running"))
+            progress.update(t - t0, steps=len(rows) - 1, gap=gap, step=dt)
+            if t >= save_at:
+                checkpoint.save(rows)
+                save_at = next_save(t)
     rows[-1]["status"] = status
+    progress.finish(t - t0, steps=len(rows) - 1, gap=gap, status=status)
     return pd.DataFrame(rows)
 
 

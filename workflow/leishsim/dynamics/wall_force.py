@@ -1,7 +1,7 @@
 """The short-range repulsive surface force between the swimmer and the wall.
 
 Force per unit area on the swimmer's surface at distance d from the wall x̂1 = 0
-(Ishimoto & Gaffney 2016; Walker et al. 2019, eq. (5); DESIGN.md §2):
+(Ishimoto & Gaffney 2016; Walker et al. 2019, eq. (5); the package conventions, README.md):
 
     f(d) = g e^{−d/l} / (1 − e^{−d/l}) x̂1 = g / (e^{d/l} − 1) x̂1,   l = 0.02,
 

@@ -26,13 +26,23 @@ def plot_video_frames(confined, bulk_montage, *, um_per_px, bulk_um_per_px):
     return figure
 
 
-def plot_fourier_spectrum(frequencies, arclengths, power, *, max_frequency=100.0):
-    """Fig. 4b: temporal power spectrum of x2 along the flagellum (arbitrary units)."""
+def plot_fourier_spectrum(frequencies, arclengths, power, *, frequency=None, max_frequency=100.0):
+    """Fig. 4b: the temporal power spectrum of the transverse displacement x2(s, t) (µm)
+    at each arclength s along the flagellum, scaled to its maximum.
+
+    ``frequencies`` (F,) Hz, ``arclengths`` (J,) µm, ``power`` (F, J) µm², as
+    BeatAnalysis.spectrum; ``frequency`` (Hz), if given, is marked: the beat frequency
+    measured from this spectrum.
+    """
     figure, ax = plt.subplots(figsize=(3.6, 2.8))
     shown = frequencies <= max_frequency
     mesh = ax.pcolormesh(arclengths, frequencies[shown], power[shown] / power.max(), shading="auto", cmap="magma")
-    figure.colorbar(mesh, ax=ax, label="power (a.u.)")
-    ax.set_xlabel("arclength from base (µm)")
+    figure.colorbar(mesh, ax=ax, label="power of $x_2(s, t)$ / peak\n($x_2$ in µm)")
+    if frequency is not None:
+        ax.axhline(frequency, color="w", ls=":", lw=0.8)
+        ax.annotate("measured $f$", (arclengths[-1], frequency), xytext=(-3, 3), textcoords="offset points",
+                    ha="right", va="bottom", color="w", fontsize=7)
+    ax.set_xlabel("arclength $s$ from the base (µm)")
     ax.set_ylabel("frequency (Hz)")
     figure.tight_layout()
     return figure
@@ -40,13 +50,17 @@ def plot_fourier_spectrum(frequencies, arclengths, power, *, max_frequency=100.0
 
 def plot_model_beat(waveforms, fits, *, frames=4):
     """Fig. 4c: extracted waveforms (dashed) against the fitted single sine (solid) at a
-    few frames across a beat, each offset vertically."""
+    few frames across a beat, each offset vertically.
+
+    ``waveforms``: list of (k, 2) cell-frame waveforms (x1, x2), µm; ``fits`` (n, ≥4):
+    their sine fits x2 = A sin(k x1 + φ) + c as rows (A µm, k rad/µm, φ rad, c µm, …).
+    """
     figure, ax = plt.subplots(figsize=(3.6, 2.8))
     picks = np.linspace(0, len(waveforms) - 1, frames).astype(int)
     spread = 2.5 * np.max(np.abs(fits[picks, 0]))
     for n, k in enumerate(picks):
         x1, x2 = waveforms[k].T
-        A, wavenumber, phase, offset = fits[k]
+        A, wavenumber, phase, offset = fits[k, :4]
         line = np.linspace(x1.min(), x1.max(), 200)
         shift = n * spread
         ax.plot(x1, x2 - offset + shift, "--", color="tab:red", lw=1.2, label="data" if n == 0 else None)

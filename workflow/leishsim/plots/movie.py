@@ -49,17 +49,19 @@ def render_frames(meshes, paths, *, width_px=960, dpi=160, margin=0.15, wall=Fal
     return frames
 
 
-def write_mp4(frames, path, fps):
-    """Write RGB frames to an MPEG-4 file; the file appears only once it is complete."""
+def write_webm(frames, path, fps):
+    """Write RGB frames (height, width, 3) uint8 as VP9 in a WebM file, a codec every current
+    browser plays (the HTML report embeds the movies); the file appears only once complete."""
     if not frames:
         raise ValueError(f"{path}: no frames to write")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     partial = path.with_name(path.stem + ".partial" + path.suffix)
     height, width = frames[0].shape[:2]
-    writer = cv2.VideoWriter(str(partial), cv2.VideoWriter_fourcc(*"mp4v"), float(fps), (width, height))
+    # FFmpeg warns on stderr that "VP90" is not WebM's own tag, then writes VP9 all the same
+    writer = cv2.VideoWriter(str(partial), cv2.VideoWriter_fourcc(*"VP90"), float(fps), (width, height))
     if not writer.isOpened():
-        raise OSError(f"{path}: OpenCV cannot open an MPEG-4 writer")
+        raise OSError(f"{path}: OpenCV cannot open a VP9/WebM writer (its FFmpeg lacks libvpx)")
     try:
         for frame in frames:
             writer.write(cv2.cvtColor(frame, cv2.COLOR_RGB2BGR))

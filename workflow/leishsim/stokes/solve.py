@@ -1,7 +1,7 @@
 """Resistance and mobility problems of rigid and deforming bodies, with or without a wall.
 
-Single-layer formulation (Pozrikidis 1992, §4; DESIGN.md §3) with µ = 1: the
-velocity on the surface S of the bodies is
+Single-layer formulation (Pozrikidis 1992, §4; the package conventions, README.md,
+"Numerics") with µ = 1: the velocity on the surface S of the bodies is
 
     u(x) = u∞(x) + (1/8π) ∫_S G(x, y) q(y) dS(y),
 

@@ -1,6 +1,7 @@
 """The planar single-sine flagellar beat of the virtual promastigote, arclength conserved.
 
-Cell frame, DESIGN.md §2 and Walker et al. (2019), eq. (6): for ξ ∈ [0, ξ*(t)]
+Cell frame (the package conventions, README.md) and Walker et al. (2019), eq. (6):
+for ξ ∈ [0, ξ*(t)]
 
     x1 = ξ,   x2 = A [sin(kξ + φ(t)) − sin φ(t)],   x3 = 0,   k = 2π/λ,
 
@@ -47,8 +48,9 @@ class Beat:
         for name in ("wavelength", "frequency"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"Beat.{name} must be positive, got {getattr(self, name)!r}")
-        if not self.amplitude >= 0:
-            raise ValueError(f"Beat.amplitude must be ≥ 0, got {self.amplitude!r}")
+        if not self.amplitude > 0:
+            raise ValueError(f"Beat.amplitude must be positive, got {self.amplitude!r}: a beat without "
+                             "amplitude leaves the flagellum straight and still, and the cell does not swim")
         if self.mode not in MODES:
             raise ValueError(f"Beat.mode must be one of {MODES}, got {self.mode!r}")
 

@@ -1,6 +1,6 @@
 """The phase-plane configuration: cell frame ↔ lab frame for a beat plane containing the wall normal.
 
-DESIGN.md §2 and Walker et al. (2019), §2.6: the wall is x̂1 = 0 and the beat plane is
+The package conventions (README.md) and Walker et al. (2019), §2.6: the wall is x̂1 = 0 and the beat plane is
 the lab plane x̂1x̂2 (x3 = x̂3). θ is the angle between the cell x1 axis and the
 direction −x̂1 into the wall, so
 

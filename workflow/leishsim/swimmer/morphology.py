@@ -1,6 +1,6 @@
 """Shape and surface mesh of the virtual promastigote, in the cell frame.
 
-Cell frame (DESIGN.md §2): origin at the flagellar base x0; x1 along the axis from
+Cell frame (the package conventions, README.md): origin at the flagellar base x0; x1 along the axis from
 the body centroid to x0; beat plane x1x2. The body is a prolate ellipsoid of length
 ``body_length`` and diameter ``body_diameter`` whose anterior pole is at x0, so its
 centre is at (−body_length/2, 0, 0). The flagellum is a capped tube of diameter

@@ -3,19 +3,26 @@
 - Bad frames (Walker & Wheeler's criterion): tracking failed, or the traced flagellum or
   body length is more than ``length_tolerance`` (relative) from the video's median; the
   longest run of frames with no more than ``MAX_GAP`` bad frames in a row is analysed.
-- Frequency: the waveform x2(s, t) at fixed arclengths s along the flagellum, each
-  series less its mean and Hann-windowed; the power summed over s peaks at the dominant
-  frequency, refined between bins by a parabola through the log power (exact for a
-  Gaussian peak, the Hann window's near-Gaussian main lobe: error ≪ a bin).
-- Wavelength and amplitude against x1 (not along arclength): each frame's waveform is
-  fitted by least squares with the model x2 = A sin(k x1 + φ) + c, the single-sine
+- Frequency: the transverse displacement x2(s, t) (µm, cell frame) at fixed arclengths s
+  (µm from the base) along the flagellum, not the tangent angle; each series less its
+  mean and Hann-windowed, power P(f, s) = |Σ_t w_t (x2(s, t) − ⟨x2(s)⟩) e^(−2πi f t)|²
+  (µm²). The power summed over s peaks at the dominant frequency, refined between bins
+  by a parabola through the log power (exact for a Gaussian peak, the Hann window's
+  near-Gaussian main lobe: error ≪ a bin). Bad frames inside the run are interpolated
+  in time, so the series keep the video's frame rate.
+- Wavelength and amplitude against x1 (not along arclength): each good frame's waveform
+  is fitted by least squares with the model x2 = A sin(k x1 + φ) + c, the single-sine
   beat of Walker et al. (2019, eq. 6) with c = −A sin φ; λ = 2π/k and A are the
   medians over the run.
+
+The spectrum and the fits are kept in the BeatAnalysis and stored by the tracking job as
+tables (:func:`tracking_tables`), so the figures show the data the parameters came from.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from scipy.optimize import minimize_scalar
 
 from leishsim.video.io import read_video
@@ -27,14 +34,22 @@ MIN_FRAMES = 64
 LENGTH_TOLERANCE = 0.2
 #: bad frames in a row allowed inside an analysed run (bridged by interpolation in time)
 MAX_GAP = 2
+#: the columns of a fits table after ``frame`` and ``fitted``: the sine fit's A (µm),
+#: k (rad/µm), φ (rad), c (µm) and its rms residual (µm), in BeatAnalysis.fits's order
+FIT_PARAMETERS = ("amplitude_um", "wavenumber_rad_per_um", "phase_rad", "offset_um", "rms_um")
+#: the columns that fix the row order of each table of :func:`tracking_tables` (for ``sort_by``)
+TABLE_ORDER = {"waveform": ["frame", "index"], "spectrum": ["frequency_hz", "arclength_um"], "fits": ["frame"]}
 
 
 @dataclass(frozen=True)
 class BeatAnalysis:
     """Beat parameters (Hz, µm) and quality figures of one video, with the data behind them.
 
-    spectrum: (frequencies (F,), arclengths (J,), power (F, J)); waveforms: list of (k, 2)
-    cell-frame waveforms (x1, x2) over the analysed run; fits: (A, k, φ, c) per frame.
+    spectrum: (frequencies (F,) Hz, arclengths (J,) µm, power (F, J) µm²), the spectrum of
+    x2 from which ``frequency_hz`` was taken; fitted: (run_length,) bool, the frames of the
+    run that were good, hence fitted (the others were bridged in time for the spectrum);
+    waveforms: list of the fitted frames' (k, 2) cell-frame waveforms (x1, x2), µm; fits:
+    (n_fitted, 5) their sine fits, columns as FIT_PARAMETERS.
     """
 
     frequency_hz: float
@@ -48,6 +63,7 @@ class BeatAnalysis:
     fit_rms_um: float
     spectral_prominence: float
     spectrum: tuple
+    fitted: np.ndarray
     waveforms: list
     fits: np.ndarray
 
@@ -57,6 +73,11 @@ class BeatAnalysis:
     def parameters(self):
         """The scalar results as a dict (for tables)."""
         return {name: getattr(self, name) for name in self.PARAMETERS}
+
+    @property
+    def frames(self):
+        """The video's frame numbers of the analysed run, (run_length,) int."""
+        return np.arange(self.run_start, self.run_start + self.run_length)
 
 
 def analyse_video(path, *, fps, um_per_px, settings=TrackingSettings(), min_frames=MIN_FRAMES,
@@ -126,21 +147,33 @@ def analyse_traces(traces, fps, *, start=0, good_fraction=1.0, tolerance=LENGTH_
         body_length_um=float(np.median([t.body_length for t in usable])),
         good_fraction=float(good_fraction), run_start=int(start), run_length=len(traces),
         fit_rms_um=float(np.median(fits[:, 4])), spectral_prominence=prominence,
-        spectrum=(frequencies, arclengths, power), waveforms=[t.waveform for t in usable], fits=fits[:, :4],
+        spectrum=(frequencies, arclengths, power), fitted=good, waveforms=[t.waveform for t in usable], fits=fits,
     )
 
 
 def dominant_frequency(series, fps):
     """Dominant frequency (Hz) of the columns of ``series`` (T, J) and the spectrum.
 
-    Returns (frequency, frequencies (F,), power (F, J), prominence) with prominence the
-    peak of the summed power over its median above 1 Hz.
+    power[f, j] = |Σ_t w_t (series[t, j] − mean_t series[:, j]) e^(−2πi f t / fps)|² with
+    w the Hann window, in the units of ``series`` squared. Returns (frequency,
+    frequencies (F,), power (F, J), prominence) as :func:`spectral_peak`.
     """
     T = len(series)
     detrended = series - series.mean(axis=0)
     window = np.hanning(T)[:, None]
     power = np.abs(np.fft.rfft(detrended * window, axis=0)) ** 2
     frequencies = np.fft.rfftfreq(T, 1.0 / fps)
+    frequency, prominence = spectral_peak(frequencies, power)
+    return frequency, frequencies, power, prominence
+
+
+def spectral_peak(frequencies, power):
+    """(frequency (Hz), prominence) of the peak of the power summed over arclength.
+
+    ``frequencies`` (F,): the equally spaced bins from 0 Hz; ``power`` (F, J). The peak
+    bin above 1 Hz is refined by a parabola through the log power of it and its
+    neighbours; prominence is the summed power there over its median above 1 Hz.
+    """
     total = power.sum(axis=1)
     total[frequencies < 1.0] = 0.0  # drift, not beat
     k = int(np.argmax(total))
@@ -149,9 +182,9 @@ def dominant_frequency(series, fps):
         shift = 0.5 * (a - c) / (a - 2 * b + c)
     else:
         shift = 0.0
-    frequency = (k + shift) * fps / T
+    frequency = frequencies[k] + shift * (frequencies[1] - frequencies[0])
     prominence = float(total[k] / np.median(total[frequencies >= 1.0]))
-    return float(frequency), frequencies, power, prominence
+    return float(frequency), prominence
 
 
 def fit_sine(x1, x2, wavelengths=(1.0, 30.0)):
@@ -175,20 +208,59 @@ def fit_sine(x1, x2, wavelengths=(1.0, 30.0)):
     return np.hypot(a, b), k, np.arctan2(b, a), c, np.sqrt(residual(k) / len(x1))
 
 
+def tracking_tables(analysis):
+    """The tables a tracking job stores beside its parameters, as {name: DataFrame}.
+
+    - ``waveform``: one row per point of each fitted frame's waveform: frame (the video's
+      frame number), index (from the base, ARCLENGTH_STEP_UM apart), x1_um, x2_um;
+    - ``spectrum``: BeatAnalysis.spectrum in long form, one row per (frequency, arclength):
+      frequency_hz, arclength_um, power_um2, sorted by frequency then arclength;
+    - ``fits``: one row per frame of the analysed run: frame, fitted (False for a bad frame
+      bridged in time, whose fit columns are NaN), then FIT_PARAMETERS.
+
+    ``analysis`` None (the video did not track) gives the same tables with no rows.
+    """
+    if analysis is None:
+        frames, fitted, waveforms = np.empty(0, np.int64), np.empty(0, bool), []
+        frequencies, arclengths, power = np.empty(0), np.empty(0), np.empty((0, 0))
+        fits = np.empty((0, len(FIT_PARAMETERS)))
+    else:
+        frames, fitted, waveforms = analysis.frames, analysis.fitted, analysis.waveforms
+        (frequencies, arclengths, power), fits = analysis.spectrum, analysis.fits
+    points = np.concatenate([np.empty((0, 2)), *waveforms])
+    waveform = pd.DataFrame({
+        "frame": np.repeat(frames[fitted], [len(w) for w in waveforms]).astype(np.int64),
+        "index": np.concatenate([np.empty(0, np.int64), *(np.arange(len(w)) for w in waveforms)]),
+        "x1_um": points[:, 0], "x2_um": points[:, 1]})
+    F, J = power.shape
+    spectrum = pd.DataFrame({"frequency_hz": np.repeat(frequencies, J), "arclength_um": np.tile(arclengths, F),
+                             "power_um2": power.ravel()})
+    values = np.full((len(frames), len(FIT_PARAMETERS)), np.nan)
+    values[fitted] = fits
+    fit_table = pd.DataFrame({"frame": frames.astype(np.int64), "fitted": fitted,
+                              **dict(zip(FIT_PARAMETERS, values.T))})
+    return {"waveform": waveform, "spectrum": spectrum, "fits": fit_table}
+
+
 def waveforms_from_table(table):
-    """Per-frame cell-frame waveforms (k, 2) from a long table (frame, index, x1_um, x2_um)."""
-    return [group.sort_values("index")[["x1_um", "x2_um"]].to_numpy() for _, group in table.groupby("frame")]
+    """{frame: (k, 2) cell-frame waveform (x1, x2), µm} from a waveform table."""
+    return {int(frame): group.sort_values("index")[["x1_um", "x2_um"]].to_numpy()
+            for frame, group in table.groupby("frame")}
 
 
-def waveform_spectrum(table, fps):
-    """(frequencies (F,), arclengths (J,), power (F, J)) of a stored waveform table."""
-    waveforms = waveforms_from_table(table)
-    shortest = min(len(w) for w in waveforms)
-    _, frequencies, power, _ = dominant_frequency(np.array([w[:shortest, 1] for w in waveforms]), fps)
-    return frequencies, ARCLENGTH_STEP_UM * np.arange(shortest), power
+def spectrum_from_table(table):
+    """(frequencies (F,) Hz, arclengths (J,) µm, power (F, J) µm²) from a spectrum table,
+    the inverse of its making in :func:`tracking_tables`; refuses an incomplete grid."""
+    frequencies, arclengths = np.unique(table["frequency_hz"]), np.unique(table["arclength_um"])
+    if len(table) != len(frequencies) * len(arclengths):
+        raise ValueError(f"a spectrum table of {len(table)} rows is not a grid of {len(frequencies)} "
+                         f"frequencies by {len(arclengths)} arclengths")
+    ordered = table.sort_values(["frequency_hz", "arclength_um"], kind="stable")
+    return frequencies, arclengths, ordered["power_um2"].to_numpy().reshape(len(frequencies), len(arclengths))
 
 
-def waveform_fits(table):
-    """The waveforms of a stored table and their single-sine fits (A, k, φ, c) per frame."""
-    waveforms = waveforms_from_table(table)
-    return waveforms, np.array([fit_sine(w[:, 0], w[:, 1])[:4] for w in waveforms])
+def fits_from_table(table):
+    """(frames (n,), fits (n, 5)) of the fitted rows of a fits table, by frame; the fit
+    columns as FIT_PARAMETERS (µm, rad/µm, rad, µm, µm)."""
+    rows = table[table["fitted"]].sort_values("frame")
+    return rows["frame"].to_numpy(), rows[list(FIT_PARAMETERS)].to_numpy()

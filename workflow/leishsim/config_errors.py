@@ -1,0 +1,71 @@
+"""A config that fails its schema, told in a few lines: the key, what it holds, what is allowed.
+
+Snakemake's own message for a failed ``validate`` prints the whole failing subschema and the
+instance, which for a misspelt top-level key is the entire schema and merged config. The
+workflow (``Snakefile``) turns the underlying :class:`jsonschema.ValidationError` into
+:func:`config_error_message` instead.
+"""
+
+import json
+
+#: Schema keywords that state what a value may be, in the words of the message.
+_BOUNDS = {"minimum": "≥", "exclusiveMinimum": ">", "maximum": "≤", "exclusiveMaximum": "<",
+           "minItems": "at least this many items:", "maxItems": "at most this many items:"}
+
+
+def key_path(path):
+    """The dotted config key of a jsonschema error path: ("long_time", "runs", "a", "h")
+    -> "long_time.runs.a.h"; list positions as [k]."""
+    text = ""
+    for part in path:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text or "(top level)"
+
+
+def allowed_values(schema):
+    """What ``schema`` allows, in a phrase: its type, enum, bounds and pattern."""
+    phrases = []
+    if "enum" in schema:
+        phrases.append("one of " + ", ".join(json.dumps(value) for value in schema["enum"]))
+    elif "type" in schema:
+        types = schema["type"] if isinstance(schema["type"], list) else [schema["type"]]
+        phrases.append(" or ".join(types))
+    phrases += [f"{word} {schema[keyword]}" for keyword, word in _BOUNDS.items() if keyword in schema]
+    if "pattern" in schema:
+        phrases.append(f"matching {schema['pattern']}")
+    return ", ".join(phrases)
+
+
+def _deepest(error):
+    """The most specific error of an anyOf/oneOf failure: its best-matching sub-error."""
+    from jsonschema.exceptions import best_match
+
+    while error.context:
+        error = best_match(error.context)
+    return error
+
+
+def config_error_message(error):
+    """A few lines naming the config key of a :class:`jsonschema.ValidationError`, its value
+    and what the schema allows there, with the key's description."""
+    error = _deepest(error)
+    key = key_path(error.absolute_path)
+    if error.validator == "additionalProperties":
+        allowed = sorted(error.schema.get("properties", {}))
+        unknown = sorted(set(error.instance) - set(allowed))
+        where = "at the top level" if key == "(top level)" else f"under {key}"
+        lines = [f"unknown config key {', '.join(repr(name) for name in unknown)} {where}",
+                 f"allowed keys there: {', '.join(allowed)}"]
+    elif error.validator == "required":
+        lines = [f"config key {key}: {error.message}"]
+    else:
+        shown = json.dumps(error.instance, default=str)
+        shown = shown if len(shown) <= 80 else shown[:77] + "..."
+        lines = [f"config key {key} = {shown}: {error.message}"]
+        allowed = allowed_values(error.schema)
+        if allowed:
+            lines.append(f"allowed: {allowed}")
+    if error.schema.get("description") and error.validator != "additionalProperties":
+        lines.append(f"{key}: {' '.join(error.schema['description'].split())}")
+    lines.append("every key, with its type and default: workflow/schemas/config.schema.yaml")
+    return "\n".join(lines)
