@@ -16,6 +16,7 @@ from the source text with :mod:`ast`, nothing is imported or executed:
 """
 
 import ast
+from functools import lru_cache
 from pathlib import Path
 
 PACKAGE_NAME = "leishsim"
@@ -47,16 +48,19 @@ def imported_modules(path, importer=None):
     ``from package import name`` yields both ``package`` and ``package.name``: which of them
     is a module is decided by :func:`import_closure`.
     """
-    tree = ast.parse(Path(path).read_text(), filename=str(path))
-    is_package = Path(path).name == "__init__.py"
+    return list(_modules_in_source(Path(path).read_text(), str(path), Path(path).name == "__init__.py", importer))
+
+
+@lru_cache(maxsize=None)  # keyed by the text itself: the workflow asks once per rule, for the same files
+def _modules_in_source(text, filename, is_package, importer):
     modules = []
-    for node in ast.walk(tree):
+    for node in ast.walk(ast.parse(text, filename=filename)):
         if isinstance(node, ast.Import):
             modules.extend(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
             if node.level:
                 if importer is None:
-                    raise ValueError(f"{path}: relative import outside the {PACKAGE_NAME} package")
+                    raise ValueError(f"{filename}: relative import outside the {PACKAGE_NAME} package")
                 anchor = importer.split(".")
                 anchor = anchor if is_package else anchor[:-1]
                 anchor = anchor[: len(anchor) - (node.level - 1)]
@@ -65,7 +69,7 @@ def imported_modules(path, importer=None):
                 base = node.module
             modules.append(base)
             modules.extend(f"{base}.{alias.name}" for alias in node.names if alias.name != "*")
-    return [m for m in modules if m == PACKAGE_NAME or m.startswith(PACKAGE_NAME + ".")]
+    return tuple(m for m in modules if m == PACKAGE_NAME or m.startswith(PACKAGE_NAME + "."))
 
 
 def import_closure(path, package_root):
