@@ -2,8 +2,11 @@
 
 The 644-element mesh (320-element body, 324-element flagellum) with x0 at x̂1 = 0.3 and
 the cell axis parallel to the wall. Times the Numba assembly plus the mobility solve on 1
-and 2 threads (median of repeats, after a warm-up), the NumPy reference assembly of the
-same discretisation, and the peak memory. Run: python tests/benchmarks/bem_solve.py
+and 2 threads (median of repeats, after a warm-up), each also as a multiple of the time of
+``scipy.linalg.lu_factor`` of a matrix of the system's size in the same run (default
+threads: the yardstick that makes figures of machines of different speed comparable), the
+NumPy reference assembly of the same discretisation, and the peak memory.
+Run: python tests/benchmarks/bem_solve.py
 """
 
 import resource
@@ -12,6 +15,7 @@ import time
 
 import numba
 import numpy as np
+import scipy.linalg
 
 from leishsim.geometry import merge
 from leishsim.stokes import reference
@@ -48,13 +52,21 @@ def main():
     mesh = cell_near_wall()
     print(f"mesh: {len(mesh.faces)} elements, {len(mesh.vertices)} vertices, "
           f"{3 * len(mesh.vertices) + 6} unknowns, lowest point x̂1 = {mesh.vertices[:, 0].min():.3f}")
+    size = 3 * len(mesh.vertices) + 6
+    rng = np.random.default_rng(0)
+    matrix = rng.standard_normal((size, size)) + size * np.eye(size)
+    lu = median_time(lambda: scipy.linalg.lu_factor(matrix))
+    print(f"yardstick: scipy.linalg.lu_factor of {size} x {size}, default threads: {1e3 * lu:.1f} ms")
+    default_threads = numba.get_num_threads()
     fast = {}
     for threads in (1, 2):
         numba.set_num_threads(threads)
         assembly = median_time(lambda: single_layer_matrix(mesh, kernel=blakelet_into, wall=True))
         solve = median_time(lambda: full_solve(mesh))
         fast[threads] = assembly
-        print(f"{threads} thread(s): assembly {assembly:.3f} s, full solve (assembly + moments + LU) {solve:.3f} s")
+        print(f"{threads} thread(s): assembly {assembly:.3f} s ({assembly / lu:.1f} LU), full solve (assembly + "
+              f"moments + LU) {solve:.3f} s ({solve / lu:.1f} LU)")
+    numba.set_num_threads(default_threads)
     start = time.perf_counter()
     slow = reference.single_layer_matrix(mesh, kernel="blakelet", wall=True)
     numpy_time = time.perf_counter() - start

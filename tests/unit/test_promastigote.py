@@ -76,3 +76,17 @@ def test_body_and_flagellum_never_intersect():
         between_caps = centreline[(arclength >= radius) & (arclength <= 0.3)]  # the part near the body
         distance = np.min(np.linalg.norm(body[:, None, :] - between_caps[None, :, :], axis=2))
         assert distance > radius
+
+
+def test_a_phase_asked_again_reuses_its_flagellum_and_others_do_not_mix():
+    """A time step asks for the same phase several times: the kept mesh is the one built,
+    immutable, and cells of other shapes or beats get their own."""
+    cell = VirtualPromastigote()
+    first = cell.flagellum(0.7)
+    assert cell.flagellum(0.7) is first and not first.vertices.flags.writeable
+    np.testing.assert_array_equal(first.vertices, cell.morphology.flagellum_mesh(cell.centreline(0.7)).vertices)
+    pusher = cell.with_mode("pusher")
+    assert pusher.flagellum(0.7) is not first
+    np.testing.assert_array_equal(pusher.flagellum(0.7).vertices, first.vertices)  # same φ, same shape
+    longer = VirtualPromastigote(cell.morphology.with_body_scaled(1.2), cell.beat)
+    assert longer.flagellum(0.7) is not first

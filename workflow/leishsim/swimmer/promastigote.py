@@ -9,7 +9,7 @@ the time derivative of its position, taken by central differences in the phase.
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -68,8 +68,10 @@ class VirtualPromastigote:
         return self.beat.shape(np.linspace(start, self.tip_parameter(phase), samples), phase)
 
     def flagellum(self, phase):
-        """Flagellum mesh at phase φ, cell frame."""
-        return self.morphology.flagellum_mesh(self.centreline(phase))
+        """Flagellum mesh at phase φ, cell frame. The meshes of the last few phases are kept
+        (meshes are immutable): a time step asks for the same phase several times, for the
+        gap to the wall, the mesh of the solve and the surface velocity."""
+        return _flagellum_mesh(self, float(phase))
 
     def mesh(self, t):
         """Body and flagellum at time t, merged, cell frame (body vertices first)."""
@@ -93,3 +95,8 @@ class VirtualPromastigote:
     def beat_phase(self, t):
         """Fraction of the beat cycle at time t, in [0, 1)."""
         return math.fmod(self.beat.frequency * t, 1.0) % 1.0
+
+
+@lru_cache(maxsize=16)
+def _flagellum_mesh(swimmer, phase):
+    return swimmer.morphology.flagellum_mesh(swimmer.centreline(phase))
