@@ -37,3 +37,10 @@ def test_uniform_traction_of_a_sphere_gives_its_translation():
 def test_unknown_quadrature_setting_is_refused():
     with pytest.raises(ValueError, match="near_factr"):
         assembly.quadrature_arrays({"near_factr": 3.0})
+
+
+def test_a_kernel_the_assembly_does_not_know_is_refused(body_and_flagellum):
+    from leishsim.stokes.kernels import blakelet
+
+    with pytest.raises(ValueError, match="knows the kernels.*stokeslet_into.*blakelet_into"):
+        assembly.single_layer_matrix(body_and_flagellum, kernel=blakelet, wall=True)

@@ -1,4 +1,4 @@
-"""Single-layer boundary element matrix on a triangulated surface, kernel passed in.
+"""Single-layer boundary element matrix on a triangulated surface, Stokeslet or Blakelet.
 
 Discretisation (the element type, chosen on measured accuracy per cost):
 
@@ -40,7 +40,7 @@ Integration of each (collocation point, element) pair:
 import numpy as np
 from numba import njit, prange, types
 
-from leishsim.stokes.kernels import VELOCITY_KERNEL
+from leishsim.stokes.kernels import blakelet_into, stokeslet_into
 from leishsim.stokes.quadrature import duffy_rule, triangle_rule
 
 #: Integration settings: Duffy with ``duffy_points``² points at the pole; subdivision
@@ -51,8 +51,12 @@ DEFAULT_QUADRATURE = {"degree": 5, "far_degree": 2, "far_factor": 5.0, "duffy_po
 
 _STACK_SIZE = 64  # depth-first subdivision holds at most 1 + 3 · max_depth entries
 
+# The helpers of the inner loop are inlined into it by Numba (inline="always") down to the
+# kernel: a call to a separately compiled function is opaque to the compiler, and inlining
+# makes the whole assembly about twice as fast (tests/benchmarks/bem_solve.py).
 
-@njit(cache=True, fastmath=False)
+
+@njit(cache=True, fastmath=False, inline="always")
 def element_frame(g, xi, eta):
     """Position and area vector of the quadratic element ``g`` (6, 3) at (ξ, η).
 
@@ -81,21 +85,35 @@ def element_frame(g, xi, eta):
     return x0, x1, x2, a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, inline="always")
 def element_point(g, xi, eta):
     """Position and area Jacobian J = |∂x/∂ξ × ∂x/∂η| of element ``g`` at (ξ, η)."""
     x0, x1, x2, a0, a1, a2 = element_frame(g, xi, eta)
     return x0, x1, x2, np.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
 
 
-@njit(cache=True, fastmath=False)
-def _add_point(kernel, xc, g, xi, eta, weight, y, G, out):
+#: The kernels the assembly knows, by the number its compiled loops take (``kind``): called
+#: by name, so that Numba inlines them (see leishsim.stokes.kernels).
+KERNEL_KINDS = {stokeslet_into: 0, blakelet_into: 1}
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _kernel(kind, x, y, G):
+    """G = the velocity kernel ``kind`` (0 Stokeslet, 1 Blakelet) at (x, y), written into G."""
+    if kind == 1:
+        blakelet_into(x, y, G)
+    else:
+        stokeslet_into(x, y, G)
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _add_point(kind, xc, g, xi, eta, weight, y, G, out):
     """out[a] += weight · J · λ_a · G(x_c, x(ξ, η)) for the three vertices a.
 
     ``y`` (3,) and ``G`` (3, 3) are scratch space, so that the hot loop allocates nothing.
     """
     y[0], y[1], y[2], jac = element_point(g, xi, eta)
-    kernel(xc, y, G)
+    _kernel(kind, xc, y, G)
     shape = (1.0 - xi - eta, xi, eta)
     for a in range(3):
         w = weight * jac * shape[a]
@@ -104,14 +122,14 @@ def _add_point(kernel, xc, g, xi, eta, weight, y, G, out):
                 out[a, i, j] += w * G[i, j]
 
 
-@njit(cache=True, fastmath=False)
-def _regular(kernel, xc, g, p, bary, weights, y, G, out):
+@njit(cache=True, fastmath=False, inline="always")
+def _regular(kind, xc, g, p, bary, weights, y, G, out):
     """Gauss rule on the parametric sub-triangle with corners p (3, 2)."""
     det = abs((p[1, 0] - p[0, 0]) * (p[2, 1] - p[0, 1]) - (p[2, 0] - p[0, 0]) * (p[1, 1] - p[0, 1]))
     for q in range(weights.shape[0]):
         xi = bary[q, 0] * p[0, 0] + bary[q, 1] * p[1, 0] + bary[q, 2] * p[2, 0]
         eta = bary[q, 0] * p[0, 1] + bary[q, 1] * p[1, 1] + bary[q, 2] * p[2, 1]
-        _add_point(kernel, xc, g, xi, eta, 0.5 * det * weights[q], y, G, out)
+        _add_point(kind, xc, g, xi, eta, 0.5 * det * weights[q], y, G, out)
 
 
 @njit(cache=True, fastmath=False)
@@ -137,11 +155,11 @@ def element_samples(geometry, bary, weights):
     return points, samples
 
 
-@njit(cache=True, fastmath=False)
-def _add_samples(kernel, xc, points, samples, G, out):
+@njit(cache=True, fastmath=False, inline="always")
+def _add_samples(kind, xc, points, samples, G, out):
     """out[a] += Σ_q samples[q, a] G(x_c, points[q]) for precomputed element samples."""
     for q in range(points.shape[0]):
-        kernel(xc, points[q], G)
+        _kernel(kind, xc, points[q], G)
         for a in range(3):
             w = samples[q, a]
             for i in range(3):
@@ -149,8 +167,8 @@ def _add_samples(kernel, xc, points, samples, G, out):
                     out[a, i, j] += w * G[i, j]
 
 
-@njit(cache=True, fastmath=False)
-def _duffy(kernel, xc, g, p, singular, uv, weights, y, G, out):
+@njit(cache=True, fastmath=False, inline="always")
+def _duffy(kind, xc, g, p, singular, uv, weights, y, G, out):
     """Duffy rule on the parametric sub-triangle p (3, 2), singular at its corner ``singular``."""
     s0, s1 = p[singular, 0], p[singular, 1]
     a0, a1 = p[(singular + 1) % 3, 0], p[(singular + 1) % 3, 1]
@@ -161,10 +179,10 @@ def _duffy(kernel, xc, g, p, singular, uv, weights, y, G, out):
         w = uv[q, 1]
         xi = s0 + u * (a0 - s0) + u * w * (b0 - a0)
         eta = s1 + u * (a1 - s1) + u * w * (b1 - a1)
-        _add_point(kernel, xc, g, xi, eta, det * weights[q], y, G, out)
+        _add_point(kind, xc, g, xi, eta, det * weights[q], y, G, out)
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, inline="always")
 def _distance(c0, c1, c2, xc, direct, wall):
     """Distance from the point c to x_c (if ``direct``) and to its image (if ``wall``)."""
     distance = np.inf
@@ -175,7 +193,7 @@ def _distance(c0, c1, c2, xc, direct, wall):
     return distance
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, inline="always")
 def _is_near(g, p, xc, direct, wall, near_factor):
     """Whether x_c (if ``direct``) or its wall image (if ``wall``) lies within
     near_factor × size of the centroid of the parametric sub-triangle p (3, 2);
@@ -191,7 +209,7 @@ def _is_near(g, p, xc, direct, wall, near_factor):
 
 
 @njit(cache=True, fastmath=False)
-def integrate_element(kernel, xc, g, singular, wall, bary, weights, uv, duffy_weights,
+def integrate_element(kind, xc, g, singular, wall, bary, weights, uv, duffy_weights,
                       near_factor, max_depth, stack, depth, corner, y, G, out):
     """∫ G(x_c, y) λ_a(y) dS(y) over one element, added to out[a] (3, 3, 3).
 
@@ -227,19 +245,19 @@ def integrate_element(kernel, xc, g, singular, wall, bary, weights, uv, duffy_we
                 corner[top] = s if c == s else -1
                 top += 1
         elif s >= 0:
-            _duffy(kernel, xc, g, p, s, uv, duffy_weights, y, G, out)
+            _duffy(kind, xc, g, p, s, uv, duffy_weights, y, G, out)
         else:
-            _regular(kernel, xc, g, p, bary, weights, y, G, out)
+            _regular(kind, xc, g, p, bary, weights, y, G, out)
 
 
 _F1, _F2, _F3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
-_ASSEMBLE_SIGNATURE = _F2(VELOCITY_KERNEL, _F2, types.int64[:, ::1], _F3, _F2, _F1, types.boolean,
+_ASSEMBLE_SIGNATURE = _F2(types.int64, _F2, types.int64[:, ::1], _F3, _F2, _F1, types.boolean,
                           _F2, _F1, _F2, _F1, types.float64, _F2, _F1, types.float64, types.int64)
 
 
-# an explicit signature with the kernel as a first-class function: compiled once and cached
+# an explicit signature, the kernel chosen by number: compiled once and cached
 @njit(_ASSEMBLE_SIGNATURE, parallel=True, cache=True, fastmath=False)
-def _assemble(kernel, nodes, faces, geometry, centres, sizes, wall, bary, weights, uv,
+def _assemble(kind, nodes, faces, geometry, centres, sizes, wall, bary, weights, uv,
               duffy_weights, far_factor, far_bary, far_weights, near_factor, max_depth):
     n = nodes.shape[0]
     A = np.zeros((3 * n, 3 * n))
@@ -263,11 +281,11 @@ def _assemble(kernel, nodes, faces, geometry, centres, sizes, wall, bary, weight
             # the common far case skips the subdivision stack (same test as its first step)
             distance = _distance(centres[e, 0], centres[e, 1], centres[e, 2], xc, True, wall)
             if singular < 0 and distance >= far_factor * sizes[e]:
-                _add_samples(kernel, xc, far_points[e], far_samples[e], G, out)
+                _add_samples(kind, xc, far_points[e], far_samples[e], G, out)
             elif singular < 0 and distance >= near_factor * sizes[e]:
-                _add_samples(kernel, xc, points[e], samples[e], G, out)
+                _add_samples(kind, xc, points[e], samples[e], G, out)
             else:
-                integrate_element(kernel, xc, g, singular, wall, bary, weights, uv, duffy_weights,
+                integrate_element(kind, xc, g, singular, wall, bary, weights, uv, duffy_weights,
                                   near_factor, max_depth, stack, depth, corner, y, G, out)
             for a in range(3):
                 col = 3 * faces[e, a]
@@ -314,8 +332,8 @@ def single_layer_matrix(mesh, *, kernel, wall, quadrature=None):
     Parameters
     ----------
     mesh : object with ``vertices`` (n, 3), ``faces`` (m, 3) and optionally ``edge_midpoints``
-    kernel : an in-place velocity kernel of ``leishsim.stokes.kernels`` (``stokeslet_into``,
-        ``blakelet_into``)
+    kernel : ``stokeslet_into`` or ``blakelet_into`` of ``leishsim.stokes.kernels``
+        (:data:`KERNEL_KINDS`)
     wall : bool
         Whether the kernel has a wall image at x̂1 = 0 (refines elements near the image).
     quadrature : dict, optional
@@ -327,7 +345,10 @@ def single_layer_matrix(mesh, *, kernel, wall, quadrature=None):
     corners = geometry[:, :3]
     centres = np.ascontiguousarray(corners.mean(axis=1))
     sizes = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
-    return _assemble(kernel, nodes, faces, geometry, centres, sizes, bool(wall), *quadrature_arrays(quadrature))
+    if kernel not in KERNEL_KINDS:
+        raise ValueError(f"the assembly knows the kernels {[k.__name__ for k in KERNEL_KINDS]}, not {kernel!r}")
+    return _assemble(KERNEL_KINDS[kernel], nodes, faces, geometry, centres, sizes, bool(wall),
+                     *quadrature_arrays(quadrature))
 
 
 def compiled_array(array, dtype):

@@ -4,10 +4,10 @@ Every kernel is a small ``@njit`` function of one signature, ``kernel(x, y)`` wi
 ``x`` the field point and ``y`` the pole (both C-contiguous float64 arrays of shape
 (3,)), compiled eagerly for that signature. The velocity kernels also come as
 ``*_into(x, y, G)``, which overwrite a (3, 3) array instead of allocating one (three
-times faster, the form the assembly's inner loop uses). Generic assembly loops take
-such a kernel as a first-class function argument of type ``VELOCITY_KERNEL``: one
-compiled loop serves every kernel, and Numba's on-disk cache holds it (a plain
-dispatcher argument would be compiled again in every process).
+times faster, the form the assembly's inner loop uses). They are compiled with
+``inline="always"``, so that Numba inlines them where the assembly calls them by name:
+its inner loop then runs 2.3-2.5 times faster than through a call of a first-class
+function, which the compiler cannot see through (``tests/benchmarks/bem_solve.py``).
 
 Normalisation (Pozrikidis 1992, *Boundary Integral and Singularity Methods*,
 §2.2 and §2.5): a point force ``F`` at ``y`` in fluid of viscosity µ drives
@@ -42,8 +42,6 @@ VELOCITY_SIGNATURE = types.float64[:, ::1](_POINT, _POINT)
 VELOCITY_INTO_SIGNATURE = types.void(_POINT, _POINT, types.float64[:, ::1])
 PRESSURE_SIGNATURE = types.float64[::1](_POINT, _POINT)
 STRESS_SIGNATURE = types.float64[:, :, ::1](_POINT, _POINT)
-#: Numba type of an in-place velocity kernel passed to a compiled function.
-VELOCITY_KERNEL = types.FunctionType(VELOCITY_INTO_SIGNATURE)
 
 
 @njit(cache=True, fastmath=False, inline="always")
@@ -57,7 +55,7 @@ def _add_stokeslet(G, r, sign):
         G[i, i] += sign * inv
 
 
-@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False)
+@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
 def stokeslet_into(x, y, G):
     """Free-space Stokeslet ``G_ij = δ_ij/r + r_i r_j/r³``, r = x − y, written into G (3, 3)."""
     G[:] = 0.0
@@ -104,7 +102,7 @@ def stokeslet_stress(x, y):
     return T
 
 
-@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False)
+@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
 def blakelet_into(x, y, G):
     """Blakelet for the wall x̂1 = 0: velocity Green's function, written into G (3, 3).
 
