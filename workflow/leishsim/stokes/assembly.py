@@ -51,9 +51,10 @@ DEFAULT_QUADRATURE = {"degree": 5, "far_degree": 2, "far_factor": 5.0, "duffy_po
 
 _STACK_SIZE = 64  # depth-first subdivision holds at most 1 + 3 · max_depth entries
 
-# The helpers of the inner loop are inlined into it by Numba (inline="always") down to the
-# kernel: a call to a separately compiled function is opaque to the compiler, and inlining
-# makes the whole assembly about twice as fast (tests/benchmarks/bem_solve.py).
+# The helpers called once per quadrature point are inlined by Numba (inline="always") down to
+# the kernel: a call of a separately compiled function is opaque to the compiler, and inlining
+# makes the whole assembly about twice as fast (tests/benchmarks/bem_solve.py). Those called
+# once per (sub-)element are not, which keeps the first compilation at about 25 s.
 
 
 @njit(cache=True, fastmath=False, inline="always")
@@ -122,7 +123,7 @@ def _add_point(kind, xc, g, xi, eta, weight, y, G, out):
                 out[a, i, j] += w * G[i, j]
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False)
 def _regular(kind, xc, g, p, bary, weights, y, G, out):
     """Gauss rule on the parametric sub-triangle with corners p (3, 2)."""
     det = abs((p[1, 0] - p[0, 0]) * (p[2, 1] - p[0, 1]) - (p[2, 0] - p[0, 0]) * (p[1, 1] - p[0, 1]))
@@ -167,7 +168,7 @@ def _add_samples(kind, xc, points, samples, G, out):
                     out[a, i, j] += w * G[i, j]
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False)
 def _duffy(kind, xc, g, p, singular, uv, weights, y, G, out):
     """Duffy rule on the parametric sub-triangle p (3, 2), singular at its corner ``singular``."""
     s0, s1 = p[singular, 0], p[singular, 1]
@@ -193,7 +194,7 @@ def _distance(c0, c1, c2, xc, direct, wall):
     return distance
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False)
 def _is_near(g, p, xc, direct, wall, near_factor):
     """Whether x_c (if ``direct``) or its wall image (if ``wall``) lies within
     near_factor × size of the centroid of the parametric sub-triangle p (3, 2);
