@@ -119,7 +119,10 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
         log.info("resumed from checkpoint %s at t = %.6g (%d steps done)", checkpoint.path, t, len(rows) - 1)
 
     def next_save(time):
-        return math.inf if checkpoint is None else (math.floor((time - t0) / checkpoint.every) + 1) * checkpoint.every + t0
+        """The first multiple of ``checkpoint.every`` after ``time``, counted from t0."""
+        if checkpoint is None:
+            return math.inf
+        return t0 + (math.floor((time - t0) / checkpoint.every) + 1) * checkpoint.every
 
     save_at = next_save(t)
     progress = Progress("trajectory", duration, unit="time units")
