@@ -10,12 +10,11 @@ Run: python tests/benchmarks/bem_solve.py
 """
 
 import resource
-import statistics
 import time
 
 import numba
 import numpy as np
-import scipy.linalg
+from yardstick import lu_seconds, median_time  # tests/benchmarks/, beside this script
 
 from leishsim.geometry import merge
 from leishsim.stokes import reference
@@ -23,8 +22,6 @@ from leishsim.stokes.assembly import single_layer_matrix
 from leishsim.stokes.kernels import blakelet_into
 from leishsim.stokes.solve import SingleLayer, solve_mobility
 from leishsim.swimmer import Morphology
-
-REPEATS = 7
 
 
 def cell_near_wall():
@@ -38,24 +35,12 @@ def full_solve(mesh):
     return solve_mobility(mesh, wall=True, centre=(0.3, 0.0, 0.0), force=(1.0, 0.0, 0.0), layer=layer)
 
 
-def median_time(function, repeats=REPEATS):
-    function()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
 def main():
     mesh = cell_near_wall()
     print(f"mesh: {len(mesh.faces)} elements, {len(mesh.vertices)} vertices, "
           f"{3 * len(mesh.vertices) + 6} unknowns, lowest point x̂1 = {mesh.vertices[:, 0].min():.3f}")
     size = 3 * len(mesh.vertices) + 6
-    rng = np.random.default_rng(0)
-    matrix = rng.standard_normal((size, size)) + size * np.eye(size)
-    lu = median_time(lambda: scipy.linalg.lu_factor(matrix))
+    lu = lu_seconds(size)
     print(f"yardstick: scipy.linalg.lu_factor of {size} x {size}, default threads: {1e3 * lu:.1f} ms")
     default_threads = numba.get_num_threads()
     fast = {}

@@ -10,13 +10,11 @@ long-time jobs do (``threads: 1``, so that two run side by side on two cores).
 Run: python tests/benchmarks/trajectory.py [beats]
 """
 
-import statistics
 import sys
 import time
 
 import numba
-import numpy as np
-import scipy.linalg
+from yardstick import lu_seconds  # tests/benchmarks/, beside this script
 
 import leishsim.dynamics.integrate as integrate
 from leishsim.analysis.runs import run_swimmer, simulate_run
@@ -28,19 +26,6 @@ RUNS = {
                                                   "wall_force": 1e4},
 }
 STEPS_PER_BEAT = 20  # config/config.yaml, long_time.steps_per_beat
-
-
-def lu_seconds(size, repeats=7):
-    """Median time of scipy.linalg.lu_factor of a well-conditioned size × size matrix."""
-    rng = np.random.default_rng(0)
-    matrix = rng.standard_normal((size, size)) + size * np.eye(size)
-    scipy.linalg.lu_factor(matrix)
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        scipy.linalg.lu_factor(matrix)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 class CountedVelocity:
