@@ -19,7 +19,6 @@ from yardstick import lu_seconds, median_time  # tests/benchmarks/, beside this 
 from leishsim.geometry import merge
 from leishsim.stokes import reference
 from leishsim.stokes.assembly import single_layer_matrix
-from leishsim.stokes.kernels import blakelet_into
 from leishsim.stokes.solve import SingleLayer, solve_mobility
 from leishsim.swimmer import Morphology
 
@@ -46,16 +45,16 @@ def main():
     fast = {}
     for threads in (1, 2):
         numba.set_num_threads(threads)
-        assembly = median_time(lambda: single_layer_matrix(mesh, kernel=blakelet_into, wall=True))
+        assembly = median_time(lambda: single_layer_matrix(mesh, kernel="blakelet"))
         solve = median_time(lambda: full_solve(mesh))
         fast[threads] = assembly
         print(f"{threads} thread(s): assembly {assembly:.3f} s ({assembly / lu:.1f} LU), full solve (assembly + "
               f"moments + LU) {solve:.3f} s ({solve / lu:.1f} LU)")
     numba.set_num_threads(default_threads)
     start = time.perf_counter()
-    slow = reference.single_layer_matrix(mesh, kernel="blakelet", wall=True)
+    slow = reference.single_layer_matrix(mesh, kernel="blakelet")
     numpy_time = time.perf_counter() - start
-    difference = np.max(np.abs(single_layer_matrix(mesh, kernel=blakelet_into, wall=True) - slow)) / np.max(np.abs(slow))
+    difference = np.max(np.abs(single_layer_matrix(mesh, kernel="blakelet") - slow)) / np.max(np.abs(slow))
     print(f"NumPy reference assembly: {numpy_time:.1f} s, {numpy_time / fast[2]:.0f}x the 2-thread assembly, "
           f"{numpy_time / fast[1]:.0f}x the 1-thread assembly; max relative difference {difference:.1e}")
     print(f"peak resident memory: {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")

@@ -5,7 +5,6 @@ import pytest
 
 from leishsim.geometry import capped_tube, ellipsoid, icosphere, merge
 from leishsim.stokes import assembly, reference
-from leishsim.stokes.kernels import blakelet_into, stokeslet_into
 
 
 @pytest.fixture(scope="module")
@@ -17,18 +16,17 @@ def body_and_flagellum():
     return merge(body, flagellum)
 
 
-@pytest.mark.parametrize("wall", [False, True])
-def test_fast_assembly_matches_reference(body_and_flagellum, wall):
-    kernel, name = (blakelet_into, "blakelet") if wall else (stokeslet_into, "stokeslet")
-    fast = assembly.single_layer_matrix(body_and_flagellum, kernel=kernel, wall=wall)
-    slow = reference.single_layer_matrix(body_and_flagellum, kernel=name, wall=wall)
+@pytest.mark.parametrize("kernel", ["stokeslet", "wall_image", "blakelet"])
+def test_fast_assembly_matches_reference(body_and_flagellum, kernel):
+    fast = assembly.single_layer_matrix(body_and_flagellum, kernel=kernel)
+    slow = reference.single_layer_matrix(body_and_flagellum, kernel=kernel)
     assert np.max(np.abs(fast - slow)) <= 1e-12 * np.max(np.abs(slow))
 
 
 def test_uniform_traction_of_a_sphere_gives_its_translation():
     """q = 3U/(2a) on a sphere of radius a drives exactly U on its surface (Stokes 1851)."""
     sphere = icosphere(3, radius=0.5)
-    A = assembly.single_layer_matrix(sphere, kernel=stokeslet_into, wall=False)
+    A = assembly.single_layer_matrix(sphere, kernel="stokeslet")
     velocity = (A @ np.tile([0.0, 3.0, 0.0], len(sphere.vertices))).reshape(-1, 3)
     # flat faces: the discretisation error is O(h²); here 0.5 %
     np.testing.assert_allclose(velocity, np.tile([0.0, 1.0, 0.0], (len(velocity), 1)), atol=6e-3)
@@ -40,7 +38,5 @@ def test_unknown_quadrature_setting_is_refused():
 
 
 def test_a_kernel_the_assembly_does_not_know_is_refused(body_and_flagellum):
-    from leishsim.stokes.kernels import blakelet
-
-    with pytest.raises(ValueError, match="knows the kernels.*stokeslet_into.*blakelet_into"):
-        assembly.single_layer_matrix(body_and_flagellum, kernel=blakelet, wall=True)
+    with pytest.raises(ValueError, match="knows the kernels.*stokeslet.*wall_image.*blakelet.*not 'oseen'"):
+        assembly.single_layer_matrix(body_and_flagellum, kernel="oseen")

@@ -1,11 +1,17 @@
-"""The solves' bookkeeping: mobility = inverse resistance, null-space deflation, refusals."""
+"""The solves' bookkeeping: mobility = inverse resistance, null-space deflation, refusals,
+the free-space operator moved near the wall and the cell-frame solve."""
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
+from leishsim.dynamics import WallForce, instantaneous_velocity
+from leishsim.dynamics.velocity import lab_mesh
 from leishsim.geometry import capped_tube, icosphere, merge
 from leishsim.stokes.assembly import element_geometry
-from leishsim.stokes.solve import SingleLayer, resistance_matrix, solve_dense, solve_mobility
+from leishsim.stokes.solve import (SingleLayer, plus_rotated_blocks, resistance_matrix, solve_dense,
+                                   solve_mobility)
+from leishsim.swimmer import Morphology, VirtualPromastigote
 
 
 @pytest.fixture(scope="module")
@@ -49,3 +55,35 @@ def test_a_singular_system_is_refused():
         with pytest.raises(np.linalg.LinAlgError, match="singular"):
             solve_dense(matrix, np.ones(3))
     np.testing.assert_allclose(solve_dense(np.diag([2.0, 4.0]), np.ones(2)), [0.5, 0.25])
+
+
+def test_a_free_space_operator_placed_near_the_wall_is_the_blakelet_operator(two_part_body):
+    """near_wall keeps the Stokeslet part and adds the wall image, rotated into the body
+    frame: the lab-frame Blakelet operator of the placed surface, seen from that frame."""
+    rotation = Rotation.from_rotvec([0.3, -1.1, 0.7]).as_matrix()
+    placed = two_part_body.transformed(rotation, (0.9, 0.2, -0.1))
+    near = SingleLayer.assemble(two_part_body, wall=False).near_wall(placed, rotation)
+    lab = SingleLayer.assemble(placed, wall=True)
+    in_body_frame = plus_rotated_blocks(np.zeros_like(lab.matrix), lab.matrix, np.ascontiguousarray(rotation.T))
+    assert near.wall
+    assert np.max(np.abs(near.matrix - in_body_frame)) <= 1e-13 * np.max(np.abs(lab.matrix))
+    with pytest.raises(ValueError, match="intersects the wall"):
+        SingleLayer.assemble(two_part_body, wall=False).near_wall(two_part_body.transformed(np.eye(3), (-0.4, 0, 0)),
+                                                                  np.eye(3))
+
+
+def test_the_cell_frame_solve_equals_the_lab_frame_solve():
+    """instantaneous_velocity solves in the cell frame with the swimmer's phase state; the
+    same problem posed on the lab-frame mesh gives the same motion."""
+    cell = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
+    t, x0 = 0.13, np.array([0.45, 0.1, -0.2])
+    orientation = Rotation.from_rotvec([0.2, 0.4, 1.3]).as_matrix()
+    force = WallForce(1e4)
+    velocity, angular_velocity = instantaneous_velocity(cell, t, x0=x0, orientation=orientation, wall_force=force)
+    mesh = lab_mesh(cell, t, x0, orientation)
+    load = force.force_and_torque(mesh, x0)
+    lab = solve_mobility(mesh, wall=True, centre=x0, deformation_velocity=cell.surface_velocity(t) @ orientation.T,
+                         force=load[0], torque=load[1])
+    scale = np.linalg.norm(lab.velocity)
+    np.testing.assert_allclose(velocity, lab.velocity, atol=1e-10 * scale)
+    np.testing.assert_allclose(angular_velocity, lab.angular_velocity, atol=1e-10 * np.linalg.norm(lab.angular_velocity))

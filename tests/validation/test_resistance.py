@@ -96,7 +96,7 @@ def test_thin_flagellum_converges_and_agrees_with_slender_body_theory():
 
 
 ACCURATE_QUADRATURE = {"near_factor": 3.0, "max_depth": 9, "duffy_points": 16, "far_factor": 12.0,
-                       "far_degree": 5}
+                       "far_degree": 5, "joint_factor": 1e9}
 
 
 def test_opposite_sides_of_the_flagellum_do_not_spoil_the_quadrature():
@@ -111,8 +111,9 @@ def test_opposite_sides_of_the_flagellum_do_not_spoil_the_quadrature():
 @pytest.mark.parametrize("gap", [0.01, 0.003])
 def test_flagellum_along_the_wall_is_integrated_accurately(gap):
     """A tube lying a gap of 0.01 or 0.003 above the wall: its elements are near-singular
-    for their own wall images too. Adaptive subdivision brings the default rules within
-    5e-4 of the converged integration; without it the error is several times larger."""
+    for their own wall images too. Adaptive subdivision, and the Stokeslet's points for
+    the wall image near x_c*, bring the default rules within 2.5e-4 of the converged
+    integration; without subdivision the error is several times larger."""
     radius = 0.015
     axis = np.array([[gap + radius, 0.0, 0.0], [gap + radius, 1.3, 0.0]])
     tube = capped_tube(axis, radius, n_bands=25, points_per_band=6, cap_rings=1)
@@ -122,7 +123,7 @@ def test_flagellum_along_the_wall_is_integrated_accurately(gap):
         return np.diag(resistance_matrix(tube, wall=True, centre=centre, quadrature=quadrature))
 
     converged = diagonal(ACCURATE_QUADRATURE)
-    assert np.max(np.abs(diagonal(None) / converged - 1)) <= 5e-4
+    assert np.max(np.abs(diagonal(None) / converged - 1)) <= 2.5e-4
     assert np.max(np.abs(diagonal({"max_depth": 0}) / converged - 1)) >= 2e-3
 
 

@@ -11,11 +11,17 @@ second order in Δt; Q⁺ is projected onto SO(3) so it stays a proper rotation 
 
 Step size (:class:`StepControl`): near the wall the velocities change over a distance
 comparable with the gap d between the swimmer's lowest point and the wall, so the step
-shrinks with it, Δt = clip(Δt_max · d / d_ref, Δt_min, Δt_max). Without a wall force, a
-trial state whose gap falls below ``contact_gap`` is refused and the step halved, down to
-Δt_min; if that too is refused, the run ends with status "contact" at the last accepted
-state, before any surface point can cross the wall. With the force, a trial state through
-the wall is refused and the step halved until one is accepted.
+shrinks with it: Δt is the largest Δt_max/2^k not above clip(Δt_max · d / d_ref, Δt_min,
+Δt_max). Steps that halve one another keep every state on a grid of times, counted
+exactly in whole ticks of Δt_max/2^K; where Δt_max divides the beat period the grid
+repeats every period, and the swimmer's own part of each solve (its mesh, surface
+velocity and free-space operator: :func:`leishsim.dynamics.velocity.phase_state`) is
+built once per phase and met again every beat. Without a wall force, a trial state
+whose gap falls below ``contact_gap`` is refused and the step halved, down to Δt_min;
+if that too is refused, the run ends with status "contact" at the last accepted
+state, before any surface point can cross the wall. With the force, a trial state
+through the wall is refused and the step halved until one is accepted (at most ten
+halvings below Δt_min).
 
 A long run logs its progress every few seconds (:class:`leishsim.progress.Progress`) and,
 given a :class:`~leishsim.dynamics.checkpoint.Checkpoint`, saves its table every few beats
@@ -36,9 +42,14 @@ from leishsim.progress import Progress
 log = logging.getLogger(__name__)
 
 
+#: halvings of a refused step allowed below the smallest step, with the wall force
+FORCE_HALVINGS = 10
+
+
 @dataclass(frozen=True)
 class StepControl:
-    """Step-size rule: Δt = clip(max_step · gap / reference_gap, min_step, max_step).
+    """Step-size rule: Δt = the largest max_step/2^k not above
+    clip(max_step · gap / reference_gap, min_step, max_step), k ≤ :attr:`finest_level`.
 
     Times in units of 0.1 s (the beat period is 1/f = 0.357); gaps in units of 10 µm.
     """
@@ -58,8 +69,43 @@ class StepControl:
     def fixed(cls, step):
         return cls(max_step=step, min_step=step)
 
+    @property
+    def finest_level(self):
+        """The k of the smallest step, max_step/2^k ≤ min_step."""
+        return math.ceil(math.log2(self.max_step / self.min_step) - 1e-12)
+
+    def level(self, gap):
+        """The k of the step Δt = max_step/2^k for the gap (see the class docstring)."""
+        wanted = float(np.clip(self.max_step * gap / self.reference_gap, self.min_step, self.max_step))
+        return min(max(math.ceil(math.log2(self.max_step / wanted) - 1e-12), 0), self.finest_level)
+
     def step(self, gap):
-        return float(np.clip(self.max_step * gap / self.reference_gap, self.min_step, self.max_step))
+        return self.max_step / 2 ** self.level(gap)
+
+
+class _Clock:
+    """Time counted exactly, t = t0 + ticks · tick, tick = max_step/2^K (K: the finest step
+    of the control and its halvings); ``beat_time`` folds t into the first period when
+    max_step divides the period, so that a phase met again is the same float."""
+
+    def __init__(self, control, t0, period):
+        self.levels = control.finest_level + FORCE_HALVINGS
+        self.t0, self.tick = float(t0), control.max_step / 2 ** self.levels
+        per_period = period / control.max_step
+        whole = round(per_period)
+        self.period_ticks = whole * 2 ** self.levels if whole >= 1 and abs(per_period - whole) <= 1e-9 * whole else None
+
+    def time(self, ticks):
+        return self.t0 + ticks * self.tick
+
+    def beat_time(self, ticks):
+        return self.time(ticks if self.period_ticks is None else ticks % self.period_ticks)
+
+    def ticks(self, t):
+        return round((t - self.t0) / self.tick)
+
+    def step_ticks(self, level):
+        return 2 ** (self.levels - level)
 
 
 def _row(swimmer, t, x0, orientation, gap, step, status):
@@ -78,44 +124,49 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
     Columns: t, x0_1..x0_3, q_11..q_33 (the rotation Q row by row), min_gap (lowest
     x̂1 of the surface; +inf without a wall), step (the Δt that led to the row), beat_phase
     (fraction of the cycle) and status ("running", and on the last row "completed" or
-    "contact"). With a ``checkpoint`` whose saved table belongs to these parameters, the
+    "contact"). The run ends on the clock's tick nearest t0 + duration (within
+    max_step/2^(K+1), K = finest_level + FORCE_HALVINGS). With a ``checkpoint`` whose saved table belongs to these parameters, the
     run goes on from its last row; the table is saved every ``checkpoint.every`` time units.
     The caller removes the checkpoint once the table is safely written.
     """
     x = np.asarray(x0, dtype=float).copy()
     Q = nearest_rotation(np.asarray(orientation, dtype=float))
-    t, end = float(t0), float(t0) + float(duration)
+    clock = _Clock(control, t0, swimmer.period)
+    ticks, end = 0, clock.ticks(float(t0) + float(duration))
 
-    def gap_of(time, position, rotation):
-        return minimum_gap(lab_mesh(swimmer, time, position, rotation)) if wall else np.inf
+    # the swimmer's shape and surface velocity depend on the phase alone: asked for at the
+    # time folded into the first period, a phase met again is the same float
+    def gap_of(at, position, rotation):
+        return minimum_gap(lab_mesh(swimmer, clock.beat_time(at), position, rotation)) if wall else np.inf
 
-    def velocity(time, position, rotation):
-        return instantaneous_velocity(swimmer, time, x0=position, orientation=rotation, wall=wall,
+    def velocity(at, position, rotation):
+        return instantaneous_velocity(swimmer, clock.beat_time(at), x0=position, orientation=rotation, wall=wall,
                                       wall_force=wall_force, quadrature=quadrature)
 
     def admissible(gap):
         return gap > (control.contact_gap if wall_force is None else 0.0)
 
-    def heun_step(dt, U, W):
-        """The state after one step, or None if its predictor or corrector is inadmissible."""
+    def heun_step(steps, U, W):
+        """The state ``steps`` ticks on, or None if its predictor or corrector is inadmissible."""
+        dt = clock.time(ticks + steps) - clock.time(ticks)
         x_p = x + dt * U
         Q_p = rotation_from_vector(dt * W) @ Q
-        if not admissible(gap_of(t + dt, x_p, Q_p)):
+        if not admissible(gap_of(ticks + steps, x_p, Q_p)):
             return None
-        U_p, W_p = velocity(t + dt, x_p, Q_p)
+        U_p, W_p = velocity(ticks + steps, x_p, Q_p)
         x_new = x + 0.5 * dt * (U + U_p)
         Q_new = nearest_rotation(rotation_from_vector(0.5 * dt * (W + W_p)) @ Q)
-        new_gap = gap_of(t + dt, x_new, Q_new)
+        new_gap = gap_of(ticks + steps, x_new, Q_new)
         return (x_new, Q_new, new_gap) if admissible(new_gap) else None
 
     saved = checkpoint.load() if checkpoint is not None else None
     if saved is None:
-        gap = gap_of(t, x, Q)
-        rows = [_row(swimmer, t, x, Q, gap, 0.0, "running")]
+        gap = gap_of(ticks, x, Q)
+        rows = [_row(swimmer, clock.time(ticks), x, Q, gap, 0.0, "running")]
     else:
         rows = saved.to_dict("records")
         t, x, Q = trajectory_state(rows[-1])
-        gap = rows[-1]["min_gap"]
+        ticks, gap = clock.ticks(t), rows[-1]["min_gap"]
         log.info("resumed from checkpoint %s at t = %.6g (%d steps done)", checkpoint.path, t, len(rows) - 1)
 
     def next_save(time):
@@ -124,33 +175,39 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
             return math.inf
         return t0 + (math.floor((time - t0) / checkpoint.every) + 1) * checkpoint.every
 
-    save_at = next_save(t)
+    save_at = next_save(clock.time(ticks))
     progress = Progress("trajectory", duration, unit="time units")
+    # a refused step is halved: with the force until it is accepted (the force must stop
+    # the swimmer), without it down to min_step, so that contact is declared close to it
+    finest = clock.levels if wall_force is not None else control.finest_level
     status = "completed"
-    while t < end - 1e-12 * max(1.0, abs(end)) and status == "completed":
-        U, W = velocity(t, x, Q)
-        dt = min(control.step(gap), end - t)
-        state = heun_step(dt, U, W)
-        # a refused step is halved: with the force until it is accepted (the force must stop
-        # the swimmer), without it down to min_step, so that contact is declared close to it
-        floor = control.min_step / 1024 if wall_force is not None else control.min_step
-        while state is None and dt > floor:
-            dt /= 2.0
-            state = heun_step(dt, U, W)
+    while ticks < end and status == "completed":
+        U, W = velocity(ticks, x, Q)
+        level = control.level(gap)
+        # a step starts on its own grid and ends by the end of the run
+        while ticks % clock.step_ticks(level) or ticks + clock.step_ticks(level) > end:
+            level += 1
+        state = heun_step(clock.step_ticks(level), U, W)
+        while state is None and level < finest:
+            level += 1
+            state = heun_step(clock.step_ticks(level), U, W)
         if state is None and wall_force is not None:
-            raise RuntimeError(f"step size underflow at t = {t:g}: the wall force does not stop the swimmer")
+            raise RuntimeError(f"step size underflow at t = {clock.time(ticks):g}: "
+                               "the wall force does not stop the swimmer")
         if state is None:
             status = "contact"
         else:
-            t = t + dt
+            dt = clock.time(ticks + clock.step_ticks(level)) - clock.time(ticks)
+            ticks += clock.step_ticks(level)
             x, Q, gap = state
+            t = clock.time(ticks)
             rows.append(_row(swimmer, t, x, Q, gap, dt, "running"))
             progress.update(t - t0, steps=len(rows) - 1, gap=gap, step=dt)
             if t >= save_at:
                 checkpoint.save(rows)
                 save_at = next_save(t)
     rows[-1]["status"] = status
-    progress.finish(t - t0, steps=len(rows) - 1, gap=gap, status=status)
+    progress.finish(clock.time(ticks) - t0, steps=len(rows) - 1, gap=gap, status=status)
     return pd.DataFrame(rows)
 
 

@@ -1,8 +1,55 @@
-"""Instantaneous rigid velocity of a force- and torque-free swimmer, near a wall or not."""
+"""Instantaneous rigid velocity of a force- and torque-free swimmer, near a wall or not.
+
+The solve is done in the cell frame. There the body is rigid and the flagellum's shape
+depends on the beat phase alone, so everything about the swimmer's own surface, its
+mesh, its surface velocity and its free-space single-layer operator, is a function of
+the phase (:func:`phase_state`, kept for the last few dozen phases met). Only the wall
+image changes with the position and orientation: each solve assembles the image part
+on the placed mesh and adds it, rotated into the cell frame
+(:meth:`~leishsim.stokes.solve.SingleLayer.near_wall`). A trajectory whose step divides
+the beat period (:mod:`leishsim.dynamics.integrate`) and a phase plane evaluated at
+fixed phases meet the same phases again and again, and build each of them once.
+"""
+
+from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
-from leishsim.stokes.solve import solve_mobility
+from leishsim.geometry import TriangleMesh
+from leishsim.stokes.solve import SingleLayer, solve_mobility
+
+#: phases whose state is kept: 20 steps per beat and their halves near the wall fit,
+#: at about 8 MB each for the study's cell
+PHASE_STATES_KEPT = 48
+
+
+@dataclass(frozen=True)
+class PhaseState:
+    """The swimmer at one beat phase, cell frame.
+
+    mesh : body and flagellum, merged (body vertices first)
+    deformation_velocity : (n, 3) surface velocity relative to the cell frame
+    free_space : the deflated free-space :class:`~leishsim.stokes.solve.SingleLayer` on ``mesh``
+    """
+
+    mesh: TriangleMesh
+    deformation_velocity: np.ndarray
+    free_space: SingleLayer
+
+
+def phase_state(swimmer, t, quadrature=None):
+    """The :class:`PhaseState` of ``swimmer`` at time t, kept for the last
+    :data:`PHASE_STATES_KEPT` times asked for: a caller meets a phase again by asking for
+    the same time within the beat (a float, so exactly the same one)."""
+    return _phase_state(swimmer, float(t), None if quadrature is None else tuple(sorted(quadrature.items())))
+
+
+@lru_cache(maxsize=PHASE_STATES_KEPT)
+def _phase_state(swimmer, t, quadrature_key):
+    mesh = swimmer.mesh(t)
+    quadrature = None if quadrature_key is None else dict(quadrature_key)
+    return PhaseState(mesh, swimmer.surface_velocity(t), SingleLayer.assemble(mesh, wall=False, quadrature=quadrature))
 
 
 def lab_mesh(swimmer, t, x0, orientation):
@@ -26,13 +73,15 @@ def instantaneous_velocity(swimmer, t, *, x0, orientation, wall=True, wall_force
     the hydrodynamic force and torque about x0 balance the repulsive ``wall_force``
     (a :class:`~leishsim.dynamics.wall_force.WallForce`) or vanish if it is None.
     With ``wall``, the no-slip wall is x̂1 = 0 and a configuration that reaches it
-    is refused with a ValueError.
+    is refused with a ValueError. Solved in the cell frame (module docstring), where
+    x0 is the origin: U = Q U_cell, Ω = Q Ω_cell.
     """
     orientation = np.asarray(orientation, dtype=float)
     x0 = np.asarray(x0, dtype=float)
-    mesh = lab_mesh(swimmer, t, x0, orientation)
+    state = phase_state(swimmer, t, quadrature)
+    placed = state.mesh.transformed(orientation, x0)
     if wall:
-        gap = minimum_gap(mesh)
+        gap = minimum_gap(placed)
         if gap <= 0.0:
             raise ValueError(
                 f"the swimmer intersects the wall x̂1 = 0 at t = {t:g}: its lowest surface point is at "
@@ -42,8 +91,8 @@ def instantaneous_velocity(swimmer, t, *, x0, orientation, wall=True, wall_force
     if wall_force is not None:
         if not wall:
             raise ValueError("a wall force needs the wall: pass wall=True")
-        force, torque = wall_force.force_and_torque(mesh, x0)
-    deformation = swimmer.surface_velocity(t) @ orientation.T
-    mobility = solve_mobility(mesh, wall=wall, centre=x0, deformation_velocity=deformation,
-                              force=force, torque=torque, quadrature=quadrature)
-    return mobility.velocity, mobility.angular_velocity
+        force, torque = (orientation.T @ load for load in wall_force.force_and_torque(placed, x0))
+    layer = state.free_space.near_wall(placed, orientation, quadrature) if wall else state.free_space
+    mobility = solve_mobility(state.mesh, wall=wall, centre=np.zeros(3), deformation_velocity=state.deformation_velocity,
+                              force=force, torque=torque, layer=layer)
+    return orientation @ mobility.velocity, orientation @ mobility.angular_velocity

@@ -44,17 +44,19 @@ class WallForce:
         """Net force and torque about ``centre`` on the swimmer's surface, lab frame: (3,), (3,)."""
         geometry = element_geometry(mesh)
         heights = geometry[:, :, 0]
+        near = np.flatnonzero(heights.min(axis=1) < self.cutoff * self.range)
+        spreads = np.ptp(heights[near], axis=1)
+        levels = np.clip(np.ceil(np.log2(np.maximum(2.0 * spreads / self.range, 1.0))), 0, MAX_LEVEL).astype(int)
         force, torque = np.zeros(3), np.zeros(3)
-        for e in np.flatnonzero(heights.min(axis=1) < self.cutoff * self.range):
-            spread = np.ptp(heights[e])
-            level = int(np.clip(np.ceil(np.log2(max(2.0 * spread / self.range, 1.0))), 0, MAX_LEVEL))
-            points, samples = element_samples(geometry[e:e + 1], *_composite_rule(level))
-            points, weights = points[0], samples[0].sum(axis=1)
-            if np.any(points[:, 0] <= 0):
+        for level in np.unique(levels):  # the elements that share a rule, together
+            points, samples = element_samples(geometry[near[levels == level]], *_composite_rule(level))
+            if np.any(points[:, :, 0] <= 0):
                 raise ValueError("the swimmer's surface touches the wall, where the repulsive force is unbounded")
-            pressure = weights * self.density(points[:, 0])
+            pressure = samples.sum(axis=2) * self.density(points[:, :, 0])
+            arms = points - np.asarray(centre, dtype=float)
+            # (y − c) × x̂1 = (0, r3, −r2)
             force[0] += pressure.sum()
-            torque += np.cross(points - centre, [1.0, 0.0, 0.0]).T @ pressure
+            torque += [0.0, (arms[:, :, 2] * pressure).sum(), -(arms[:, :, 1] * pressure).sum()]
         return force, torque
 
 

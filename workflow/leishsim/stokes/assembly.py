@@ -26,28 +26,43 @@ With µ = 1 the matrix is
 so that ``A @ q`` is the velocity at the collocation points of the single layer of
 force density q (the force per area the surface exerts on the fluid).
 
-Integration of each (collocation point, element) pair:
+The Blakelet's matrix is the sum of two parts: the Stokeslet's, singular at x_c, and the
+wall image's (Blakelet − Stokeslet), whose pole is the image x_c* = (−x_c1, x_c2, x_c3) of
+the collocation point in the wall x̂1 = 0. The Stokeslet's part depends on the surface
+alone, not on where it is (S(R r) = R S(r) Rᵀ), so a rigid surface moved about near the
+wall keeps it and assembles only the image part (``SingleLayer.near_wall``).
 
-- the element holding x_c as a vertex: the Duffy rule at that vertex;
-- a (sub-)element whose centroid lies within ``near_factor`` × its size of x_c, or
-  (``wall=True``) of the image of x_c in the wall x̂1 = 0, is split into four at its
-  parametric edge midpoints, recursively to ``max_depth`` (the part holding the
-  singular vertex keeps the Duffy rule);
-- every other (sub-)element: a symmetric Gauss rule, of lower degree for whole
-  elements farther than ``far_factor`` × their size.
+Integration of each (collocation point, element) pair, with the distance d from x_c to
+the element's centroid:
+
+- Stokeslet: the element holding x_c as a vertex takes the Duffy rule at that vertex;
+  a (sub-)element whose centroid lies within ``near_factor`` × its size of x_c is split
+  into four at its parametric edge midpoints, recursively to ``max_depth``; every other
+  (sub-)element a symmetric Gauss rule, of lower degree for whole elements farther than
+  ``far_factor`` × their size.
+- Wall image, with d* the distance from x_c* to the centroid: an element within
+  ``joint_factor`` × its size of x_c* (x_c and the element both close to the wall, on
+  the scale of the element) takes the Stokeslet's points, and on the element at x_c the
+  subdivision towards x_c* as well: there the two parts are large and nearly cancel
+  (the Blakelet vanishes on the wall), and on the same points their quadrature errors
+  cancel too (on a tube 0.01 and 0.003 above the wall, tests/validation/test_resistance.py,
+  the image integrated on points chosen by its own distance was measured 5 and 10 times
+  less accurate). Every farther element takes the far rule: at 10 sizes its error is far
+  below that of the Stokeslet's own far rule at 5.
 """
 
 import numpy as np
 from numba import njit, prange, types
 
-from leishsim.stokes.kernels import blakelet_into, stokeslet_into
+from leishsim.stokes.kernels import stokeslet_into, wall_image_into
 from leishsim.stokes.quadrature import duffy_rule, triangle_rule
 
 #: Integration settings: Duffy with ``duffy_points``² points at the pole; subdivision
 #: while distance < ``near_factor`` × size, to ``max_depth``; the rule of ``degree``
-#: up to ``far_factor`` × size and of ``far_degree`` beyond.
+#: up to ``far_factor`` × size and of ``far_degree`` beyond; the wall image on the
+#: Stokeslet's points where its pole is nearer than ``joint_factor`` × size.
 DEFAULT_QUADRATURE = {"degree": 5, "far_degree": 2, "far_factor": 5.0, "duffy_points": 8,
-                      "near_factor": 1.0, "max_depth": 6}
+                      "near_factor": 1.0, "max_depth": 6, "joint_factor": 10.0}
 
 _STACK_SIZE = 64  # depth-first subdivision holds at most 1 + 3 · max_depth entries
 
@@ -93,16 +108,18 @@ def element_point(g, xi, eta):
     return x0, x1, x2, np.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
 
 
-#: The kernels the assembly knows, by the number its compiled loops take (``kind``): called
-#: by name, so that Numba inlines them (see leishsim.stokes.kernels).
-KERNEL_KINDS = {stokeslet_into: 0, blakelet_into: 1}
+#: The kernels the assembly integrates, by the number its compiled loops take (``kind``):
+#: called by name, so that Numba inlines them (see leishsim.stokes.kernels). The Blakelet
+#: is the sum of the two.
+KERNEL_KINDS = {"stokeslet": 0, "wall_image": 1}
+KERNELS = (*KERNEL_KINDS, "blakelet")
 
 
 @njit(cache=True, fastmath=False, inline="always")
 def _kernel(kind, x, y, G):
-    """G = the velocity kernel ``kind`` (0 Stokeslet, 1 Blakelet) at (x, y), written into G."""
+    """G = the velocity kernel ``kind`` (0 Stokeslet, 1 wall image) at (x, y), written into G."""
     if kind == 1:
-        blakelet_into(x, y, G)
+        wall_image_into(x, y, G)
     else:
         stokeslet_into(x, y, G)
 
@@ -184,19 +201,19 @@ def _duffy(kind, xc, g, p, singular, uv, weights, y, G, out):
 
 
 @njit(cache=True, fastmath=False, inline="always")
-def _distance(c0, c1, c2, xc, direct, wall):
-    """Distance from the point c to x_c (if ``direct``) and to its image (if ``wall``)."""
+def _distance(c0, c1, c2, xc, direct, image):
+    """Distance from the point c to x_c (if ``direct``) and to its wall image (if ``image``)."""
     distance = np.inf
     if direct:
         distance = np.sqrt((c0 - xc[0]) ** 2 + (c1 - xc[1]) ** 2 + (c2 - xc[2]) ** 2)
-    if wall:
+    if image:
         distance = min(distance, np.sqrt((c0 + xc[0]) ** 2 + (c1 - xc[1]) ** 2 + (c2 - xc[2]) ** 2))
     return distance
 
 
 @njit(cache=True, fastmath=False)
-def _is_near(g, p, xc, direct, wall, near_factor):
-    """Whether x_c (if ``direct``) or its wall image (if ``wall``) lies within
+def _is_near(g, p, xc, direct, image, near_factor):
+    """Whether x_c (if ``direct``) or its wall image (if ``image``) lies within
     near_factor × size of the centroid of the parametric sub-triangle p (3, 2);
     size is the longest of the chords between its corners."""
     a0, a1, a2, _ = element_point(g, p[0, 0], p[0, 1])
@@ -205,16 +222,17 @@ def _is_near(g, p, xc, direct, wall, near_factor):
     size = np.sqrt(max((a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2,
                        (b0 - c0) ** 2 + (b1 - c1) ** 2 + (b2 - c2) ** 2,
                        (c0 - a0) ** 2 + (c1 - a1) ** 2 + (c2 - a2) ** 2))
-    distance = _distance((a0 + b0 + c0) / 3.0, (a1 + b1 + c1) / 3.0, (a2 + b2 + c2) / 3.0, xc, direct, wall)
+    distance = _distance((a0 + b0 + c0) / 3.0, (a1 + b1 + c1) / 3.0, (a2 + b2 + c2) / 3.0, xc, direct, image)
     return distance < near_factor * size
 
 
 @njit(cache=True, fastmath=False)
-def integrate_element(kind, xc, g, singular, wall, bary, weights, uv, duffy_weights,
+def integrate_element(kind, xc, g, singular, bary, weights, uv, duffy_weights,
                       near_factor, max_depth, stack, depth, corner, y, G, out):
     """∫ G(x_c, y) λ_a(y) dS(y) over one element, added to out[a] (3, 3, 3).
 
-    ``singular`` is the element corner at x_c (0, 1, 2) or −1. Depth-first adaptive
+    ``singular`` is the element corner at x_c (0, 1, 2) or −1; a part is refined while
+    x_c or, for the wall image (``kind`` 1), x_c* is near. Depth-first adaptive
     subdivision in the parametric plane (see the module docstring); ``stack`` (s, 3, 2),
     ``depth`` and ``corner`` (s,), ``y`` (3,) and ``G`` (3, 3) are scratch space.
     """
@@ -229,8 +247,8 @@ def integrate_element(kind, xc, g, singular, wall, bary, weights, uv, duffy_weig
         p = stack[top]
         level = depth[top]
         s = corner[top]
-        # a part at x_c itself is refined only for the wall image; Duffy takes the pole
-        if level < max_depth and _is_near(g, p, xc, s < 0, wall, near_factor):
+        # the part at x_c itself is refined only for the wall image: Duffy takes the pole
+        if level < max_depth and _is_near(g, p, xc, s < 0, kind == 1, near_factor):
             # children (0, 01, 20), (01, 1, 12), (20, 12, 2), (01, 12, 20): child c keeps
             # corner c of its parent, so it inherits the singular corner
             v = ((p[0, 0], p[0, 1]), (p[1, 0], p[1, 1]), (p[2, 0], p[2, 1]),
@@ -252,14 +270,14 @@ def integrate_element(kind, xc, g, singular, wall, bary, weights, uv, duffy_weig
 
 
 _F1, _F2, _F3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
-_ASSEMBLE_SIGNATURE = _F2(types.int64, _F2, types.int64[:, ::1], _F3, _F2, _F1, types.boolean,
-                          _F2, _F1, _F2, _F1, types.float64, _F2, _F1, types.float64, types.int64)
+_ASSEMBLE_SIGNATURE = _F2(types.int64, _F2, types.int64[:, ::1], _F3, _F2, _F1, _F2, _F1, _F2, _F1,
+                          types.float64, _F2, _F1, types.float64, types.int64, types.float64)
 
 
 # an explicit signature, the kernel chosen by number: compiled once and cached
 @njit(_ASSEMBLE_SIGNATURE, parallel=True, cache=True, fastmath=False)
-def _assemble(kind, nodes, faces, geometry, centres, sizes, wall, bary, weights, uv,
-              duffy_weights, far_factor, far_bary, far_weights, near_factor, max_depth):
+def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, duffy_weights,
+              far_factor, far_bary, far_weights, near_factor, max_depth, joint_factor):
     n = nodes.shape[0]
     A = np.zeros((3 * n, 3 * n))
     far_points, far_samples = element_samples(geometry, far_bary, far_weights)
@@ -279,14 +297,19 @@ def _assemble(kind, nodes, faces, geometry, centres, sizes, wall, bary, weights,
                 if faces[e, k] == c:
                     singular = k
             g = geometry[e]
+            # the rule follows the distance to x_c; the wall image of an element far from
+            # x_c* takes the far rule (see the module docstring)
+            distance = _distance(centres[e, 0], centres[e, 1], centres[e, 2], xc, True, False)
+            if kind == 1 and _distance(centres[e, 0], centres[e, 1], centres[e, 2], xc, False, True) \
+                    >= joint_factor * sizes[e]:
+                distance, singular = np.inf, -1
             # the common far case skips the subdivision stack (same test as its first step)
-            distance = _distance(centres[e, 0], centres[e, 1], centres[e, 2], xc, True, wall)
             if singular < 0 and distance >= far_factor * sizes[e]:
                 _add_samples(kind, xc, far_points[e], far_samples[e], G, out)
             elif singular < 0 and distance >= near_factor * sizes[e]:
                 _add_samples(kind, xc, points[e], samples[e], G, out)
             else:
-                integrate_element(kind, xc, g, singular, wall, bary, weights, uv, duffy_weights,
+                integrate_element(kind, xc, g, singular, bary, weights, uv, duffy_weights,
                                   near_factor, max_depth, stack, depth, corner, y, G, out)
             for a in range(3):
                 col = 3 * faces[e, a]
@@ -319,37 +342,39 @@ def quadrature_arrays(quadrature=None):
         raise ValueError(f"quadrature max_depth must lie in [0, {(_STACK_SIZE - 1) // 3}]")
     if not settings["far_factor"] >= settings["near_factor"]:
         raise ValueError("quadrature far_factor must be at least near_factor")
+    if not settings["joint_factor"] >= settings["far_factor"]:
+        raise ValueError("quadrature joint_factor must be at least far_factor")
     bary, weights = triangle_rule(settings["degree"])
     far_bary, far_weights = triangle_rule(settings["far_degree"])
     uv, duffy_weights = duffy_rule(settings["duffy_points"])
     return (compiled_array(bary, np.float64), weights, compiled_array(uv, np.float64), duffy_weights,
             float(settings["far_factor"]), compiled_array(far_bary, np.float64), far_weights,
-            float(settings["near_factor"]), int(settings["max_depth"]))
+            float(settings["near_factor"]), int(settings["max_depth"]), float(settings["joint_factor"]))
 
 
-def single_layer_matrix(mesh, *, kernel, wall, quadrature=None):
+def single_layer_matrix(mesh, *, kernel, quadrature=None):
     """Single-layer matrix A (3n, 3n) on the vertices of ``mesh``, see the module docstring.
 
     Parameters
     ----------
     mesh : object with ``vertices`` (n, 3), ``faces`` (m, 3) and optionally ``edge_midpoints``
-    kernel : ``stokeslet_into`` or ``blakelet_into`` of ``leishsim.stokes.kernels``
-        (:data:`KERNEL_KINDS`)
-    wall : bool
-        Whether the kernel has a wall image at x̂1 = 0 (refines elements near the image).
+    kernel : "stokeslet" (free space), "wall_image" (the wall's part of the Blakelet, wall
+        x̂1 = 0) or "blakelet" (their sum)
     quadrature : dict, optional
         Overrides of ``DEFAULT_QUADRATURE``.
     """
+    if kernel not in KERNELS:
+        raise ValueError(f"the assembly knows the kernels {list(KERNELS)}, not {kernel!r}")
+    if kernel == "blakelet":
+        return (single_layer_matrix(mesh, kernel="stokeslet", quadrature=quadrature)
+                + single_layer_matrix(mesh, kernel="wall_image", quadrature=quadrature))
     nodes = compiled_array(mesh.vertices, np.float64)
     faces = compiled_array(mesh.faces, np.int64)
     geometry = element_geometry(mesh)
     corners = geometry[:, :3]
     centres = np.ascontiguousarray(corners.mean(axis=1))
     sizes = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
-    if kernel not in KERNEL_KINDS:
-        raise ValueError(f"the assembly knows the kernels {[k.__name__ for k in KERNEL_KINDS]}, not {kernel!r}")
-    return _assemble(KERNEL_KINDS[kernel], nodes, faces, geometry, centres, sizes, bool(wall),
-                     *quadrature_arrays(quadrature))
+    return _assemble(KERNEL_KINDS[kernel], nodes, faces, geometry, centres, sizes, *quadrature_arrays(quadrature))
 
 
 def compiled_array(array, dtype):

@@ -4,7 +4,9 @@ Every kernel is a small ``@njit`` function of one signature, ``kernel(x, y)`` wi
 ``x`` the field point and ``y`` the pole (both C-contiguous float64 arrays of shape
 (3,)), compiled eagerly for that signature. The velocity kernels also come as
 ``*_into(x, y, G)``, which overwrite a (3, 3) array instead of allocating one (three
-times faster, the form the assembly's inner loop uses). They are compiled with
+times faster, the form the assembly's inner loop uses). The Blakelet's wall part,
+Blakelet − Stokeslet, is a kernel of its own (``wall_image``): the assembly integrates
+the two parts separately, each refined near its own pole. They are compiled with
 ``inline="always"``, so that Numba inlines them where the assembly calls them by name:
 its inner loop then runs 2.3-2.5 times faster than through a call of a first-class
 function, which the compiler cannot see through (``tests/benchmarks/bem_solve.py``).
@@ -102,6 +104,51 @@ def stokeslet_stress(x, y):
     return T
 
 
+@njit(cache=True, fastmath=False, inline="always")
+def _add_wall_image(G, x, y):
+    """G += the wall image of the Stokeslet at y: ``−S_ij(R) + 2h M_jl [h D_il(R) − Q_i0l(R)]``.
+
+    Collected by structure (m_j = M_jj): ``G_ij = a_j R_iR_j + δ_ij d_j + 2h m_j (δ_i0 R_j −
+    δ_j0 R_i)/R³`` with ``a_j = −1/R³ − 6h m_j (h − R_0)/R⁵`` and ``d_j = −1/R + 2h m_j
+    (h − R_0)/R³``: one pass without temporaries, the form the assembly's inner loop needs.
+    """
+    h = y[0]
+    R = (x[0] + h, x[1] - y[1], x[2] - y[2])
+    inv = 1.0 / np.sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2])
+    inv3 = inv * inv * inv
+    lever = 2.0 * h * (h - R[0]) * inv3  # 2h (h − R_0)/R³
+    for j in range(3):
+        m = -1.0 if j == 0 else 1.0
+        a = -inv3 - 3.0 * m * lever * inv * inv
+        cross = 2.0 * h * m * inv3
+        for i in range(3):
+            G[i, j] += a * R[i] * R[j]
+        G[j, j] += -inv + m * lever
+        G[0, j] += cross * R[j]
+    for i in range(3):
+        G[i, 0] += 2.0 * h * inv3 * R[i]
+
+
+@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
+def wall_image_into(x, y, G):
+    """The wall's part of the Blakelet, Blakelet − Stokeslet, written into G (3, 3):
+
+    ``G_ij = −S_ij(R) + 2h M_jl [h D_il(R) − Q_i0l(R)]``, regular wherever x and y are in
+    the fluid (its pole is the image point y*); the assembly integrates it apart from the
+    Stokeslet, each refined near its own pole.
+    """
+    G[:] = 0.0
+    _add_wall_image(G, x, y)
+
+
+@njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)
+def wall_image(x, y):
+    """The wall's part of the Blakelet, shape (3, 3); see :func:`wall_image_into`."""
+    G = np.empty((3, 3))
+    wall_image_into(x, y, G)
+    return G
+
+
 @njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
 def blakelet_into(x, y, G):
     """Blakelet for the wall x̂1 = 0: velocity Green's function, written into G (3, 3).
@@ -111,27 +158,9 @@ def blakelet_into(x, y, G):
     ``Q_i0l = (δ_il R_0 + δ_0l R_i − δ_i0 R_l)/R³ − 3 R_i R_0 R_l/R⁵``.
     Zero for x on the wall; see the module docstring for the notation.
     """
-    h = y[0]
-    R = (x[0] + h, x[1] - y[1], x[2] - y[2])
     G[:] = 0.0
     _add_stokeslet(G, (x[0] - y[0], x[1] - y[1], x[2] - y[2]), 1.0)
-    _add_stokeslet(G, R, -1.0)
-    inv = 1.0 / np.sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2])
-    inv3 = inv * inv * inv
-    inv5 = inv3 * inv * inv
-    for i in range(3):
-        for j in range(3):
-            m = -1.0 if j == 0 else 1.0
-            dipole = -3.0 * R[i] * R[j] * inv5
-            doublet = -3.0 * R[i] * R[0] * R[j] * inv5
-            if i == j:
-                dipole += inv3
-                doublet += R[0] * inv3
-            if i == 0:
-                doublet -= R[j] * inv3
-            if j == 0:
-                doublet += R[i] * inv3
-            G[i, j] += 2.0 * h * m * (h * dipole - doublet)
+    _add_wall_image(G, x, y)
 
 
 @njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)

@@ -85,12 +85,17 @@ def _image(x, y):
     return R, d, y[..., 0]
 
 
-def blakelet(x, y):
+def wall_image(x, y):
+    """Blakelet − Stokeslet: the image Stokeslet, source dipole and Stokeslet doublet."""
     R, d, h = _image(x, y)
     h = h[..., None, None]
     inner = h * _source_dipole(R, d) - _stokeslet_gradient(R, d)[..., :, 0, :]  # [..., i, l]
     correction = 2.0 * h * np.einsum("jl,...il->...ij", WALL_REFLECTION, inner)
-    return stokeslet(x, y) - stokeslet(R, 0.0 * R) + correction
+    return -stokeslet(R, 0.0 * R) + correction
+
+
+def blakelet(x, y):
+    return stokeslet(x, y) + wall_image(x, y)
 
 
 def blakelet_pressure(x, y):
@@ -116,7 +121,7 @@ def blakelet_stress(x, y):
 
 # ---- assembly ------------------------------------------------------------------------
 
-_REFERENCE_KERNELS = {"stokeslet": stokeslet, "blakelet": blakelet}
+_REFERENCE_KERNELS = {"stokeslet": stokeslet, "wall_image": wall_image}
 _WHOLE = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
 
 
@@ -148,21 +153,19 @@ def _duffy_points(p, singular, uv, duffy_weights):
     return points[:, 0], points[:, 1], det * duffy_weights
 
 
-def _near(g, p, xc, direct, wall, near_factor):
+def _near(g, p, poles, near_factor):
     corners, _ = _element_map(g, p[:, 0], p[:, 1])
     size = np.linalg.norm(corners - np.roll(corners, -1, axis=0), axis=1).max()
-    centre = corners.mean(axis=0)
-    distances = [np.linalg.norm(centre - xc)] if direct else []
-    if wall:
-        distances.append(np.linalg.norm(centre - WALL_REFLECTION @ xc))
-    return bool(distances) and min(distances) < near_factor * size
+    return any(np.linalg.norm(corners.mean(axis=0) - pole) < near_factor * size for pole in poles)
 
 
-def _element_points(g, p, singular, xc, wall, depth, rules):
-    """Quadrature points (ξ, η, weight) of one element by the same recursion as the fast code."""
-    bary, weights, uv, duffy_weights, _, _, _, near_factor, max_depth = rules
-    if depth < max_depth and _near(g, p, xc, singular < 0, wall, near_factor):
-        parts = [_element_points(g, child, singular if c == singular else -1, xc, wall, depth + 1, rules)
+def _element_points(g, p, singular, xc, image, depth, rules):
+    """Quadrature points (ξ, η, weight) of one element by the same recursion as the fast code:
+    refined while x_c (not on the part at x_c) or, with ``image``, x_c* is near."""
+    bary, weights, uv, duffy_weights, _, _, _, near_factor, max_depth, _ = rules
+    poles = ([xc] if singular < 0 else []) + ([WALL_REFLECTION @ xc] if image else [])
+    if depth < max_depth and _near(g, p, poles, near_factor):
+        parts = [_element_points(g, child, singular if c == singular else -1, xc, image, depth + 1, rules)
                  for c, child in enumerate(split_triangle(p))]
         return tuple(np.concatenate(arrays) for arrays in zip(*parts))
     if singular >= 0:
@@ -170,11 +173,14 @@ def _element_points(g, p, singular, xc, wall, depth, rules):
     return _rule_points(p, bary, weights)
 
 
-def single_layer_matrix(mesh, *, kernel, wall, quadrature=None):
-    """NumPy twin of :func:`leishsim.stokes.assembly.single_layer_matrix` (``kernel`` by name)."""
+def single_layer_matrix(mesh, *, kernel, quadrature=None):
+    """NumPy twin of :func:`leishsim.stokes.assembly.single_layer_matrix`."""
+    if kernel == "blakelet":
+        return (single_layer_matrix(mesh, kernel="stokeslet", quadrature=quadrature)
+                + single_layer_matrix(mesh, kernel="wall_image", quadrature=quadrature))
     G = _REFERENCE_KERNELS[kernel]
     rules = quadrature_arrays(quadrature)
-    bary, weights, _, _, far_factor, far_bary, far_weights, near_factor, _ = rules
+    bary, weights, _, _, far_factor, far_bary, far_weights, near_factor, _, joint_factor = rules
     nodes = np.asarray(mesh.vertices, float)
     faces = np.asarray(mesh.faces)
     geometry = element_geometry(mesh)
@@ -192,18 +198,21 @@ def single_layer_matrix(mesh, *, kernel, wall, quadrature=None):
     for c in range(n):
         xc = nodes[c]
         distance = np.linalg.norm(centres - xc, axis=1)
-        if wall:
-            distance = np.minimum(distance, np.linalg.norm(centres - WALL_REFLECTION @ xc, axis=1))
-        regular = ~np.any(faces == c, axis=1)
-        far = regular & (distance >= far_factor * sizes)
-        middle = regular & (distance >= near_factor * sizes) & ~far
+        at_pole = np.any(faces == c, axis=1)
+        if kernel == "wall_image":
+            # the Stokeslet's points near x_c*, the far rule beyond joint_factor × size
+            far_from_image = np.linalg.norm(centres - WALL_REFLECTION @ xc, axis=1) >= joint_factor * sizes
+            distance = np.where(far_from_image, np.inf, distance)
+            at_pole &= ~far_from_image
+        far = ~at_pole & (distance >= far_factor * sizes)
+        middle = ~at_pole & (distance >= near_factor * sizes) & ~far
         for selected, (positions, weighted_jacobians, shapes) in zip((far, middle), tiers):
             kernels = G(xc, positions[selected])  # (m_selected, q, 3, 3)
             contributions = np.einsum("eq,qa,eqij->eaij", weighted_jacobians[selected], shapes, kernels)
             np.add.at(A[c], faces[selected], contributions)
         for e in np.flatnonzero(~(far | middle)):
-            singular = int(np.flatnonzero(faces[e] == c)[0]) if np.any(faces[e] == c) else -1
-            pxi, peta, pw = _element_points(geometry[e], _WHOLE, singular, xc, wall, 0, rules)
+            singular = int(np.flatnonzero(faces[e] == c)[0]) if at_pole[e] else -1
+            pxi, peta, pw = _element_points(geometry[e], _WHOLE, singular, xc, kernel == "wall_image", 0, rules)
             y, jac = _element_map(geometry[e], pxi, peta)
             lam = np.stack([1 - pxi - peta, pxi, peta], axis=-1)
             A[c][faces[e]] += np.einsum("q,qa,qij->aij", pw * jac, lam, G(xc, y))

@@ -28,7 +28,6 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 from leishsim.stokes.assembly import element_frame, element_geometry, single_layer_matrix
-from leishsim.stokes.kernels import blakelet_into, stokeslet_into
 from leishsim.stokes.quadrature import triangle_rule
 
 
@@ -95,8 +94,7 @@ class SingleLayer:
         geometry = element_geometry(mesh)
         faces = np.ascontiguousarray(mesh.faces, dtype=np.int64)
         n = len(mesh.vertices)
-        matrix = single_layer_matrix(mesh, kernel=blakelet_into if wall else stokeslet_into, wall=wall,
-                                     quadrature=quadrature)
+        matrix = single_layer_matrix(mesh, kernel="blakelet" if wall else "stokeslet", quadrature=quadrature)
         bary, weights = triangle_rule(5)
         areas, positions, normals = _vertex_moments(geometry, faces, n, bary, weights)
         unit_normals = normals / np.linalg.norm(normals, axis=1, keepdims=True)
@@ -106,6 +104,24 @@ class SingleLayer:
             rows = (3 * part[:, None] + np.arange(3)).ravel()
             matrix[np.ix_(rows, rows)] += block.reshape(3 * len(part), 3 * len(part))
         return cls(np.asarray(mesh.vertices, dtype=float), matrix, areas, positions, bool(wall))
+
+    def near_wall(self, placed, rotation, quadrature=None):
+        """This free-space operator of a rigid surface, with the surface placed above the
+        wall x̂1 = 0 by x = R y + offset: the Blakelet operator in the surface's own frame
+        (the frame of this layer's nodes and of every vector of a solve with it).
+
+        ``placed`` is the surface's mesh after the placement (lab frame). The Stokeslet
+        part is the same in every placement, S(R r) = R S(r) Rᵀ, so only the wall image W
+        is assembled, on ``placed``: matrix + P W Pᵀ with P = blockdiag(Rᵀ, …). The
+        deflation is part of the free-space matrix and moves with it.
+        """
+        if self.wall:
+            raise ValueError("near_wall takes a free-space operator (wall=False)")
+        require_above_wall(placed)
+        image = single_layer_matrix(placed, kernel="wall_image", quadrature=quadrature)
+        rotation = np.asarray(rotation, dtype=float)
+        return SingleLayer(self.nodes, plus_rotated_blocks(self.matrix, image, np.ascontiguousarray(rotation.T)),
+                           self.areas, self.position_moments, True)
 
     def moment_arms(self, centre):
         """∫ λ_a (y − c) dS, shape (n, 3): torque about c = Σ_a arms[a] × q_a."""
@@ -117,6 +133,29 @@ class SingleLayer:
         force = self.areas @ density
         torque = np.cross(self.moment_arms(centre), density).sum(axis=0)
         return force, torque
+
+
+@njit(cache=True, fastmath=False)
+def plus_rotated_blocks(base, matrix, rotation):
+    """base + (I ⊗ R) M (I ⊗ Rᵀ): every 3 × 3 block M_ca of M (3n, 3n) turned into
+    R M_ca Rᵀ, the operator for vectors given in the frame rotated by R, and added to
+    ``base`` (3n, 3n). One pass, no temporaries."""
+    n = matrix.shape[0] // 3
+    out = np.empty_like(base)
+    for c in range(n):
+        for a in range(n):
+            for i in range(3):
+                # row i of R M_ca
+                m0 = rotation[i, 0] * matrix[3 * c, 3 * a] + rotation[i, 1] * matrix[3 * c + 1, 3 * a] \
+                    + rotation[i, 2] * matrix[3 * c + 2, 3 * a]
+                m1 = rotation[i, 0] * matrix[3 * c, 3 * a + 1] + rotation[i, 1] * matrix[3 * c + 1, 3 * a + 1] \
+                    + rotation[i, 2] * matrix[3 * c + 2, 3 * a + 1]
+                m2 = rotation[i, 0] * matrix[3 * c, 3 * a + 2] + rotation[i, 1] * matrix[3 * c + 1, 3 * a + 2] \
+                    + rotation[i, 2] * matrix[3 * c + 2, 3 * a + 2]
+                for j in range(3):
+                    out[3 * c + i, 3 * a + j] = base[3 * c + i, 3 * a + j] + (
+                        m0 * rotation[j, 0] + m1 * rotation[j, 1] + m2 * rotation[j, 2])
+    return out
 
 
 def require_above_wall(mesh):
