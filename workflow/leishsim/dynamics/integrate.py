@@ -79,9 +79,6 @@ class StepControl:
         wanted = float(np.clip(self.max_step * gap / self.reference_gap, self.min_step, self.max_step))
         return min(max(math.ceil(math.log2(self.max_step / wanted) - 1e-12), 0), self.finest_level)
 
-    def step(self, gap):
-        return self.max_step / 2 ** self.level(gap)
-
 
 class _Clock:
     """Time counted exactly, t = t0 + ticks · tick, tick = max_step/2^K (K: the finest step
@@ -125,8 +122,9 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
     x̂1 of the surface; +inf without a wall), step (the Δt that led to the row), beat_phase
     (fraction of the cycle) and status ("running", and on the last row "completed" or
     "contact"). The run ends on the clock's tick nearest t0 + duration (within
-    max_step/2^(K+1), K = finest_level + FORCE_HALVINGS). With a ``checkpoint`` whose saved table belongs to these parameters, the
-    run goes on from its last row; the table is saved every ``checkpoint.every`` time units.
+    max_step/2^(K+1), K = finest_level + FORCE_HALVINGS). With a ``checkpoint`` whose
+    saved table belongs to these parameters, the run goes on from its last row; the table
+    is saved every ``checkpoint.every`` time units.
     The caller removes the checkpoint once the table is safely written.
     """
     x = np.asarray(x0, dtype=float).copy()
