@@ -49,7 +49,10 @@ def phase_state(swimmer, t, quadrature=None):
 def _phase_state(swimmer, t, quadrature_key):
     mesh = swimmer.mesh(t)
     quadrature = None if quadrature_key is None else dict(quadrature_key)
-    return PhaseState(mesh, swimmer.surface_velocity(t), SingleLayer.assemble(mesh, wall=False, quadrature=quadrature))
+    state = PhaseState(mesh, swimmer.surface_velocity(t), SingleLayer.assemble(mesh, wall=False, quadrature=quadrature))
+    for shared in (state.deformation_velocity, state.free_space.matrix):  # every later solve reads them
+        shared.setflags(write=False)
+    return state
 
 
 def lab_mesh(swimmer, t, x0, orientation):
