@@ -1,5 +1,5 @@
 """The solves' bookkeeping: mobility = inverse resistance, null-space deflation, refusals,
-the free-space operator moved near the wall and the cell-frame solve."""
+the preconditioned GMRES, the free-space operator moved near the wall and the cell-frame solve."""
 
 import numpy as np
 import pytest
@@ -9,8 +9,9 @@ from leishsim.dynamics import WallForce, instantaneous_velocity
 from leishsim.dynamics.velocity import lab_mesh
 from leishsim.geometry import capped_tube, icosphere, merge
 from leishsim.stokes.assembly import element_geometry
-from leishsim.stokes.solve import (SingleLayer, plus_rotated_blocks, resistance_matrix, solve_dense,
-                                   solve_mobility)
+import leishsim.stokes.solve as solve
+from leishsim.stokes.solve import (SingleLayer, dense_factor, plus_rotated_blocks, resistance_matrix, solve_dense,
+                                   solve_mobility, solve_preconditioned)
 from leishsim.swimmer import Morphology, VirtualPromastigote
 
 
@@ -55,6 +56,49 @@ def test_a_singular_system_is_refused():
         with pytest.raises(np.linalg.LinAlgError, match="singular"):
             solve_dense(matrix, np.ones(3))
     np.testing.assert_allclose(solve_dense(np.diag([2.0, 4.0]), np.ones(2)), [0.5, 0.25])
+
+
+def test_gmres_with_a_nearby_factor_solves_the_system():
+    rng = np.random.default_rng(3)
+    size = 60
+    base = rng.standard_normal((size, size)) + 2 * np.sqrt(size) * np.eye(size)
+    matrix = base + 0.3 * rng.standard_normal((size, 4)) @ rng.standard_normal((4, size))  # a low-rank change
+    rhs = rng.standard_normal(size)
+    exact = np.linalg.solve(matrix, rhs)
+    np.testing.assert_allclose(solve_preconditioned(matrix, rhs, dense_factor(base)), exact, atol=1e-11)
+    np.testing.assert_array_equal(solve_preconditioned(matrix, np.zeros(size), dense_factor(base)), np.zeros(size))
+
+
+def test_gmres_falls_back_to_a_fresh_lu(monkeypatch):
+    """A factor too far from the system leaves GMRES short of the tolerance: the LU solve
+    takes over, with its refusal of a singular system."""
+    rng = np.random.default_rng(4)
+    size = 80
+    matrix = rng.standard_normal((size, size))
+    rhs = rng.standard_normal(size)
+    unrelated = dense_factor(rng.standard_normal((size, size)))
+    monkeypatch.setattr(solve, "GMRES_MAX_ITERATIONS", 5)
+    np.testing.assert_allclose(solve_preconditioned(matrix, rhs, unrelated), np.linalg.solve(matrix, rhs), rtol=1e-9)
+    singular = matrix.copy()
+    singular[-1] = singular[0]
+    with pytest.raises(np.linalg.LinAlgError, match="singular"):
+        solve_preconditioned(singular, rhs, unrelated)
+
+
+def test_near_the_wall_gmres_converges_without_a_fresh_lu(monkeypatch):
+    """The free-space factor of the phase state preconditions the near-wall solve well
+    enough that no LU is needed, 0.05 above the wall (the point of the preconditioner)."""
+    cell = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
+    orientation = Rotation.from_rotvec([0.0, 0.0, 0.5 * np.pi]).as_matrix()
+    x0 = np.array([0.05 - lab_mesh(cell, 0.0, np.zeros(3), orientation).vertices[:, 0].min(), 0.0, 0.0])
+    instantaneous_velocity(cell, 0.0, x0=x0 + [2.0, 0.0, 0.0], orientation=orientation)  # builds the phase state
+
+    def refused(matrix, rhs):
+        raise AssertionError("GMRES fell back to a fresh LU")
+
+    monkeypatch.setattr(solve, "solve_dense", refused)
+    velocity, _ = instantaneous_velocity(cell, 0.0, x0=x0, orientation=orientation)
+    assert np.all(np.isfinite(velocity))
 
 
 def test_a_free_space_operator_placed_near_the_wall_is_the_blakelet_operator(two_part_body):

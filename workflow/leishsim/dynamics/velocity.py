@@ -17,7 +17,7 @@ from functools import lru_cache
 import numpy as np
 
 from leishsim.geometry import TriangleMesh
-from leishsim.stokes.solve import SingleLayer, solve_mobility
+from leishsim.stokes.solve import SingleLayer, dense_factor, mobility_system, solve_mobility
 
 #: phases whose state is kept: 20 steps per beat and their halves near the wall fit,
 #: at about 8 MB each for the study's cell
@@ -31,11 +31,14 @@ class PhaseState:
     mesh : body and flagellum, merged (body vertices first)
     deformation_velocity : (n, 3) surface velocity relative to the cell frame
     free_space : the deflated free-space :class:`~leishsim.stokes.solve.SingleLayer` on ``mesh``
+    free_space_factor : LU factors of the free-space mobility system about the origin (the
+        flagellar base), which precondition every solve at this phase near the wall
     """
 
     mesh: TriangleMesh
     deformation_velocity: np.ndarray
     free_space: SingleLayer
+    free_space_factor: tuple
 
 
 def phase_state(swimmer, t, quadrature=None):
@@ -49,9 +52,11 @@ def phase_state(swimmer, t, quadrature=None):
 def _phase_state(swimmer, t, quadrature_key):
     mesh = swimmer.mesh(t)
     quadrature = None if quadrature_key is None else dict(quadrature_key)
-    state = PhaseState(mesh, swimmer.surface_velocity(t), SingleLayer.assemble(mesh, wall=False, quadrature=quadrature))
-    for shared in (state.deformation_velocity, state.free_space.matrix):  # every later solve reads them
-        shared.setflags(write=False)
+    free_space = SingleLayer.assemble(mesh, wall=False, quadrature=quadrature)
+    state = PhaseState(mesh, swimmer.surface_velocity(t), free_space,
+                       dense_factor(mobility_system(free_space, np.zeros(3))))
+    for shared in (state.deformation_velocity, state.free_space.matrix, *state.free_space_factor):
+        shared.setflags(write=False)  # every later solve reads them
     return state
 
 
@@ -97,5 +102,5 @@ def instantaneous_velocity(swimmer, t, *, x0, orientation, wall=True, wall_force
         force, torque = (orientation.T @ load for load in wall_force.force_and_torque(placed, x0))
     layer = state.free_space.near_wall(placed, orientation, quadrature) if wall else state.free_space
     mobility = solve_mobility(state.mesh, wall=wall, centre=np.zeros(3), deformation_velocity=state.deformation_velocity,
-                              force=force, torque=torque, layer=layer)
+                              force=force, torque=torque, layer=layer, factor=state.free_space_factor)
     return orientation @ mobility.velocity, orientation @ mobility.angular_velocity

@@ -54,7 +54,7 @@ the element's centroid:
 import numpy as np
 from numba import njit, prange, types
 
-from leishsim.stokes.kernels import stokeslet_into, wall_image_into
+from leishsim.stokes.kernels import stokeslet_components, stokeslet_into, wall_image_components, wall_image_into
 from leishsim.stokes.quadrature import duffy_rule, triangle_rule
 
 #: Integration settings: Duffy with ``duffy_points``² points at the pole; subdivision
@@ -173,18 +173,6 @@ def element_samples(geometry, bary, weights):
     return points, samples
 
 
-@njit(cache=True, fastmath=False, inline="always")
-def _add_samples(kind, xc, points, samples, G, out):
-    """out[a] += Σ_q samples[q, a] G(x_c, points[q]) for precomputed element samples."""
-    for q in range(points.shape[0]):
-        _kernel(kind, xc, points[q], G)
-        for a in range(3):
-            w = samples[q, a]
-            for i in range(3):
-                for j in range(3):
-                    out[a, i, j] += w * G[i, j]
-
-
 @njit(cache=True, fastmath=False)
 def _duffy(kind, xc, g, p, singular, uv, weights, y, G, out):
     """Duffy rule on the parametric sub-triangle p (3, 2), singular at its corner ``singular``."""
@@ -269,6 +257,84 @@ def integrate_element(kind, xc, g, singular, bary, weights, uv, duffy_weights,
             _regular(kind, xc, g, p, bary, weights, y, G, out)
 
 
+#: How a (collocation point, element) pair is integrated (module docstring): the far rule,
+#: the rule of ``degree``, or subdivision and Duffy (``integrate_element``).
+FAR, REGULAR, REFINED = 0, 1, 2
+
+_BLOCK = 32  # collocation points per pass of the vectorised loop: its sums stay in cache
+
+
+@njit(cache=True, fastmath=False)
+def _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joint_factor):
+    """The rule of every pair, shape (m, n) int8: element e, collocation point c."""
+    n = nodes.shape[0]
+    m = faces.shape[0]
+    x = np.ascontiguousarray(nodes.T)
+    rules = np.empty((m, n), np.int8)
+    for e in range(m):
+        z0, z1, z2 = centres[e, 0], centres[e, 1], centres[e, 2]
+        far = (far_factor * sizes[e]) ** 2
+        regular = (near_factor * sizes[e]) ** 2
+        joint = (joint_factor * sizes[e]) ** 2
+        for c in range(n):
+            lateral = (x[1, c] - z1) ** 2 + (x[2, c] - z2) ** 2
+            direct = (x[0, c] - z0) ** 2 + lateral
+            rule = REFINED
+            if direct >= regular:
+                rule = REGULAR
+            if direct >= far:
+                rule = FAR
+            if kind == 1 and (x[0, c] + z0) ** 2 + lateral >= joint:
+                rule = FAR  # the wall image far from x_c* (see the module docstring)
+            rules[e, c] = rule
+        for k in range(3):  # the element at x_c: Duffy, unless the image takes the far rule
+            c = faces[e, k]
+            if not (kind == 1 and (x[0, c] + z0) ** 2 + (x[1, c] - z1) ** 2 + (x[2, c] - z2) ** 2 >= joint):
+                rules[e, c] = REFINED
+    return rules
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _store_column(K, c, g, keep):
+    """K[:, c] = the nine components g if ``keep``, else 0 (unrolled by hand: a tuple
+    indexed by a loop variable would keep the loop out of vector registers)."""
+    K[0, c] = g[0] if keep else 0.0
+    K[1, c] = g[1] if keep else 0.0
+    K[2, c] = g[2] if keep else 0.0
+    K[3, c] = g[3] if keep else 0.0
+    K[4, c] = g[4] if keep else 0.0
+    K[5, c] = g[5] if keep else 0.0
+    K[6, c] = g[6] if keep else 0.0
+    K[7, c] = g[7] if keep else 0.0
+    K[8, c] = g[8] if keep else 0.0
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _add_rule_on_block(kind, x, rules, rule, points, samples, vertices, K, sums):
+    """sums[v_a, 3i + j, c] += Σ_q samples[q, a] G_ij(x_c, points[q]) over one element's
+    rule points, for the block's collocation points c (x (3, B)) whose pair takes ``rule``.
+
+    ``points`` (q, 3), ``samples`` (q, 3) and ``vertices`` (3,) are the element's; ``K``
+    (9, B) is scratch. The loops over c hold no branch but a select, which the compiler
+    turns into vector instructions.
+    """
+    block = x.shape[1]
+    for q in range(points.shape[0]):
+        y0, y1, y2 = points[q, 0], points[q, 1], points[q, 2]
+        for c in range(block):
+            if kind == 1:
+                g = wall_image_components(x[0, c], x[1, c], x[2, c], y0, y1, y2)
+            else:
+                g = stokeslet_components(x[0, c] - y0, x[1, c] - y1, x[2, c] - y2)
+            _store_column(K, c, g, rules[c] == rule)
+        for a in range(3):
+            w = samples[q, a]
+            v = vertices[a]
+            for k in range(9):
+                for c in range(block):
+                    sums[v, k, c] += w * K[k, c]
+
+
 _F1, _F2, _F3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
 _ASSEMBLE_SIGNATURE = _F2(types.int64, _F2, types.int64[:, ::1], _F3, _F2, _F1, _F2, _F1, _F2, _F1,
                           types.float64, _F2, _F1, types.float64, types.int64, types.float64)
@@ -279,9 +345,34 @@ _ASSEMBLE_SIGNATURE = _F2(types.int64, _F2, types.int64[:, ::1], _F3, _F2, _F1, 
 def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, duffy_weights,
               far_factor, far_bary, far_weights, near_factor, max_depth, joint_factor):
     n = nodes.shape[0]
+    m = faces.shape[0]
     A = np.zeros((3 * n, 3 * n))
+    rules = _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joint_factor)
     far_points, far_samples = element_samples(geometry, far_bary, far_weights)
     points, samples = element_samples(geometry, bary, weights)
+    # Pairs on a fixed rule, most of them: a block of collocation points at a time, the
+    # kernel at one rule point for the whole block, so that the loops run in vector registers.
+    for b in prange((n + _BLOCK - 1) // _BLOCK):
+        first = b * _BLOCK
+        block = min(n, first + _BLOCK) - first
+        x = np.ascontiguousarray(nodes[first:first + block].T)
+        sums = np.zeros((n, 9, block))
+        K = np.empty((9, block))
+        for e in range(m):
+            near = False
+            for c in range(block):
+                near = near or rules[e, first + c] == REGULAR
+            _add_rule_on_block(kind, x, rules[e, first:first + block], FAR, far_points[e], far_samples[e],
+                               faces[e], K, sums)
+            if near:
+                _add_rule_on_block(kind, x, rules[e, first:first + block], REGULAR, points[e], samples[e],
+                                   faces[e], K, sums)
+        for c in range(block):
+            for a in range(n):
+                for i in range(3):
+                    for j in range(3):
+                        A[3 * (first + c) + i, 3 * a + j] = sums[a, 3 * i + j, c]
+    # The pairs that need subdivision or Duffy's rule, a few per collocation point
     for c in prange(n):
         xc = nodes[c].copy()
         out = np.zeros((3, 3, 3))
@@ -290,27 +381,16 @@ def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, d
         stack = np.empty((_STACK_SIZE, 3, 2))
         depth = np.empty(_STACK_SIZE, np.int64)
         corner = np.empty(_STACK_SIZE, np.int64)
-        for e in range(faces.shape[0]):
+        for e in range(m):
+            if rules[e, c] != REFINED:
+                continue
             out[:] = 0.0
             singular = -1
             for k in range(3):
                 if faces[e, k] == c:
                     singular = k
-            g = geometry[e]
-            # the rule follows the distance to x_c; the wall image of an element far from
-            # x_c* takes the far rule (see the module docstring)
-            distance = _distance(centres[e, 0], centres[e, 1], centres[e, 2], xc, True, False)
-            if kind == 1 and _distance(centres[e, 0], centres[e, 1], centres[e, 2], xc, False, True) \
-                    >= joint_factor * sizes[e]:
-                distance, singular = np.inf, -1
-            # the common far case skips the subdivision stack (same test as its first step)
-            if singular < 0 and distance >= far_factor * sizes[e]:
-                _add_samples(kind, xc, far_points[e], far_samples[e], G, out)
-            elif singular < 0 and distance >= near_factor * sizes[e]:
-                _add_samples(kind, xc, points[e], samples[e], G, out)
-            else:
-                integrate_element(kind, xc, g, singular, bary, weights, uv, duffy_weights,
-                                  near_factor, max_depth, stack, depth, corner, y, G, out)
+            integrate_element(kind, xc, geometry[e], singular, bary, weights, uv, duffy_weights,
+                              near_factor, max_depth, stack, depth, corner, y, G, out)
             for a in range(3):
                 col = 3 * faces[e, a]
                 for i in range(3):

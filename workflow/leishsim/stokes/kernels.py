@@ -4,12 +4,13 @@ Every kernel is a small ``@njit`` function of one signature, ``kernel(x, y)`` wi
 ``x`` the field point and ``y`` the pole (both C-contiguous float64 arrays of shape
 (3,)), compiled eagerly for that signature. The velocity kernels also come as
 ``*_into(x, y, G)``, which overwrite a (3, 3) array instead of allocating one (three
-times faster, the form the assembly's inner loop uses). The Blakelet's wall part,
-Blakelet − Stokeslet, is a kernel of its own (``wall_image``): the assembly integrates
-the two parts separately, each refined near its own pole. They are compiled with
-``inline="always"``, so that Numba inlines them where the assembly calls them by name:
-its inner loop then runs 2.3-2.5 times faster than through a call of a first-class
-function, which the compiler cannot see through (``tests/benchmarks/bem_solve.py``).
+times faster), and as ``*_components``, functions of scalars that return the nine
+components: the assembly's loops over many points call those, which the compiler
+inlines and vectorises. The Blakelet's wall part, Blakelet − Stokeslet, is a kernel of
+its own (``wall_image``): the assembly integrates the two parts separately, each refined
+near its own pole. The helpers are compiled with ``inline="always"``, so that Numba
+inlines them where the assembly calls them by name: a call of a first-class function is
+opaque to the compiler (2.3-2.5 times slower, ``tests/benchmarks/bem_solve.py``).
 
 Normalisation (Pozrikidis 1992, *Boundary Integral and Singularity Methods*,
 §2.2 and §2.5): a point force ``F`` at ``y`` in fluid of viscosity µ drives
@@ -47,21 +48,31 @@ STRESS_SIGNATURE = types.float64[:, :, ::1](_POINT, _POINT)
 
 
 @njit(cache=True, fastmath=False, inline="always")
-def _add_stokeslet(G, r, sign):
-    """G += sign · S(r) for the separation r (a 3-tuple); no temporaries (hot loop)."""
-    inv = 1.0 / np.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
-    inv3 = sign * inv * inv * inv
+def stokeslet_components(r0, r1, r2):
+    """The Stokeslet ``S_ij = δ_ij/r + r_i r_j/r³`` of the separation r = (r0, r1, r2), as nine
+    scalars in row order: the form a loop over many points vectorises (no arrays touched)."""
+    inv = 1.0 / np.sqrt(r0 * r0 + r1 * r1 + r2 * r2)
+    inv3 = inv * inv * inv
+    s01 = r0 * r1 * inv3
+    s02 = r0 * r2 * inv3
+    s12 = r1 * r2 * inv3
+    return (r0 * r0 * inv3 + inv, s01, s02,
+            s01, r1 * r1 * inv3 + inv, s12,
+            s02, s12, r2 * r2 * inv3 + inv)
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _write(G, g):
+    """G (3, 3) = the nine components g in row order."""
     for i in range(3):
         for j in range(3):
-            G[i, j] += r[i] * r[j] * inv3
-        G[i, i] += sign * inv
+            G[i, j] = g[3 * i + j]
 
 
 @njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
 def stokeslet_into(x, y, G):
     """Free-space Stokeslet ``G_ij = δ_ij/r + r_i r_j/r³``, r = x − y, written into G (3, 3)."""
-    G[:] = 0.0
-    _add_stokeslet(G, (x[0] - y[0], x[1] - y[1], x[2] - y[2]), 1.0)
+    _write(G, stokeslet_components(x[0] - y[0], x[1] - y[1], x[2] - y[2]))
 
 
 @njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)
@@ -105,28 +116,30 @@ def stokeslet_stress(x, y):
 
 
 @njit(cache=True, fastmath=False, inline="always")
-def _add_wall_image(G, x, y):
-    """G += the wall image of the Stokeslet at y: ``−S_ij(R) + 2h M_jl [h D_il(R) − Q_i0l(R)]``.
+def wall_image_components(x0, x1, x2, y0, y1, y2):
+    """The wall image of the Stokeslet at y, ``−S_ij(R) + 2h M_jl [h D_il(R) − Q_i0l(R)]``
+    with h = y0, as nine scalars in row order (see :func:`stokeslet_components`).
 
     Collected by structure (m_j = M_jj): ``G_ij = a_j R_iR_j + δ_ij d_j + 2h m_j (δ_i0 R_j −
     δ_j0 R_i)/R³`` with ``a_j = −1/R³ − 6h m_j (h − R_0)/R⁵`` and ``d_j = −1/R + 2h m_j
-    (h − R_0)/R³``: one pass without temporaries, the form the assembly's inner loop needs.
+    (h − R_0)/R³``, so that G_00 = a_0 R_0² + d_0, G_i0 = a_0 R_iR_0 + 2h R_i/R³ and
+    G_0j = a_1 R_0R_j + 2h R_j/R³ (i, j > 0).
     """
-    h = y[0]
-    R = (x[0] + h, x[1] - y[1], x[2] - y[2])
-    inv = 1.0 / np.sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2])
+    h = y0
+    R0 = x0 + h
+    R1 = x1 - y1
+    R2 = x2 - y2
+    inv = 1.0 / np.sqrt(R0 * R0 + R1 * R1 + R2 * R2)
     inv3 = inv * inv * inv
-    lever = 2.0 * h * (h - R[0]) * inv3  # 2h (h − R_0)/R³
-    for j in range(3):
-        m = -1.0 if j == 0 else 1.0
-        a = -inv3 - 3.0 * m * lever * inv * inv
-        cross = 2.0 * h * m * inv3
-        for i in range(3):
-            G[i, j] += a * R[i] * R[j]
-        G[j, j] += -inv + m * lever
-        G[0, j] += cross * R[j]
-    for i in range(3):
-        G[i, 0] += 2.0 * h * inv3 * R[i]
+    lever = 2.0 * h * (h - R0) * inv3  # 2h (h − R_0)/R³
+    normal = -inv3 + 3.0 * lever * inv * inv  # a_0
+    along = -inv3 - 3.0 * lever * inv * inv  # a_1 = a_2
+    cross = 2.0 * h * inv3
+    diagonal = -inv + lever  # d_1 = d_2
+    g12 = along * R1 * R2
+    return (normal * R0 * R0 - inv - lever, along * R0 * R1 + cross * R1, along * R0 * R2 + cross * R2,
+            normal * R1 * R0 + cross * R1, along * R1 * R1 + diagonal, g12,
+            normal * R2 * R0 + cross * R2, g12, along * R2 * R2 + diagonal)
 
 
 @njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
@@ -137,8 +150,7 @@ def wall_image_into(x, y, G):
     the fluid (its pole is the image point y*); the assembly integrates it apart from the
     Stokeslet, each refined near its own pole.
     """
-    G[:] = 0.0
-    _add_wall_image(G, x, y)
+    _write(G, wall_image_components(x[0], x[1], x[2], y[0], y[1], y[2]))
 
 
 @njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)
@@ -158,9 +170,11 @@ def blakelet_into(x, y, G):
     ``Q_i0l = (δ_il R_0 + δ_0l R_i − δ_i0 R_l)/R³ − 3 R_i R_0 R_l/R⁵``.
     Zero for x on the wall; see the module docstring for the notation.
     """
-    G[:] = 0.0
-    _add_stokeslet(G, (x[0] - y[0], x[1] - y[1], x[2] - y[2]), 1.0)
-    _add_wall_image(G, x, y)
+    direct = stokeslet_components(x[0] - y[0], x[1] - y[1], x[2] - y[2])
+    image = wall_image_components(x[0], x[1], x[2], y[0], y[1], y[2])
+    for i in range(3):
+        for j in range(3):
+            G[i, j] = direct[3 * i + j] + image[3 * i + j]
 
 
 @njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)

@@ -176,9 +176,9 @@ def _parts(faces, n_vertices):
     return [np.flatnonzero(label == k) for k in range(count)]
 
 
-def solve_dense(matrix, rhs):
-    """LU solve of a dense system, refusing one that is singular to working precision
-    (LAPACK's reciprocal condition estimate below 1000 ε) with a LinAlgError."""
+def dense_factor(matrix):
+    """LU factors (lu, pivots) of a dense system, refusing one that is singular to working
+    precision (LAPACK's reciprocal condition estimate below 1000 ε) with a LinAlgError."""
     with warnings.catch_warnings():
         # an exactly singular factor is reported below, with its condition number
         warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)
@@ -190,7 +190,69 @@ def solve_dense(matrix, rhs):
             f"boundary element system is singular to working precision (reciprocal condition {rcond:.3g}): "
             "check the mesh for overlapping or degenerate parts"
         )
-    return scipy.linalg.lu_solve((lu, pivots), rhs)
+    return lu, pivots
+
+
+def solve_dense(matrix, rhs):
+    """LU solve of a dense system, refused with a LinAlgError if singular (:func:`dense_factor`)."""
+    return scipy.linalg.lu_solve(dense_factor(matrix), rhs)
+
+
+#: GMRES stops at a residual |b − A x| below this fraction of |b|
+GMRES_TOLERANCE = 1e-12
+#: and falls back to a fresh LU after this many iterations
+GMRES_MAX_ITERATIONS = 40
+
+
+def solve_preconditioned(matrix, rhs, factor):
+    """Solve A x = b by GMRES, right-preconditioned with the LU ``factor`` of a nearby
+    system (:func:`dense_factor`), or by a fresh LU (:func:`solve_dense`) if it has not
+    converged in :data:`GMRES_MAX_ITERATIONS`.
+
+    GMRES (Saad 2003, *Iterative Methods for Sparse Linear Systems*, §9.3.2, Algorithm 9.5)
+    minimises the true residual |b − A M⁻¹ u| over the Krylov space of A M⁻¹, x = M⁻¹ u;
+    the basis is orthogonalised by classical Gram–Schmidt applied twice (as accurate as the
+    modified one, in matrix-vector products). It stops when the residual, checked once more
+    on x itself, is below :data:`GMRES_TOLERANCE` |b|. Each iteration costs a product with A
+    and a solve with the factor, O(n²) against the O(n³) of a factorisation: a wall image
+    added to a swimmer's free-space operator, preconditioned by that operator's factor,
+    converges in 5 (far from the wall) to about 20 iterations (a gap of 0.05 cell lengths).
+    """
+    rhs = np.asarray(rhs, dtype=float)
+    size = len(rhs)
+    scale = np.linalg.norm(rhs)
+    if scale == 0.0:
+        return np.zeros(size)
+    basis = np.empty((GMRES_MAX_ITERATIONS + 1, size))
+    hessenberg = np.zeros((GMRES_MAX_ITERATIONS + 1, GMRES_MAX_ITERATIONS))
+    cosines, sines = np.empty(GMRES_MAX_ITERATIONS), np.empty(GMRES_MAX_ITERATIONS)
+    residual = np.zeros(GMRES_MAX_ITERATIONS + 1)  # |b| e_1, turned by the Givens rotations
+    basis[0], residual[0] = rhs / scale, scale
+    for j in range(GMRES_MAX_ITERATIONS):
+        w = matrix @ scipy.linalg.lu_solve(factor, basis[j])
+        for _ in range(2):
+            projection = basis[:j + 1] @ w
+            w -= projection @ basis[:j + 1]
+            hessenberg[:j + 1, j] += projection
+        hessenberg[j + 1, j] = np.linalg.norm(w)
+        if hessenberg[j + 1, j] > 0.0:
+            basis[j + 1] = w / hessenberg[j + 1, j]
+        for k in range(j):
+            upper, lower = hessenberg[k, j], hessenberg[k + 1, j]
+            hessenberg[k, j] = cosines[k] * upper + sines[k] * lower
+            hessenberg[k + 1, j] = -sines[k] * upper + cosines[k] * lower
+        length = np.hypot(hessenberg[j, j], hessenberg[j + 1, j])
+        cosines[j], sines[j] = hessenberg[j, j] / length, hessenberg[j + 1, j] / length
+        hessenberg[j, j], hessenberg[j + 1, j] = length, 0.0
+        residual[j + 1] = -sines[j] * residual[j]
+        residual[j] *= cosines[j]
+        if abs(residual[j + 1]) <= GMRES_TOLERANCE * scale:  # also on an exact (lucky) breakdown
+            coefficients = scipy.linalg.solve_triangular(hessenberg[:j + 1, :j + 1], residual[:j + 1])
+            solution = scipy.linalg.lu_solve(factor, coefficients @ basis[:j + 1])
+            if np.linalg.norm(rhs - matrix @ solution) <= GMRES_TOLERANCE * scale:
+                return solution
+            break
+    return solve_dense(matrix, rhs)
 
 
 def rigid_velocity_basis(nodes, centre):
@@ -234,8 +296,23 @@ class Mobility:
     density: np.ndarray
 
 
+def mobility_system(layer, centre):
+    """The matrix (3n + 6, 3n + 6) of the mobility problem on ``layer`` (:func:`solve_mobility`):
+    rows of the collocation equations, then the force and the torque about ``centre``;
+    columns of q (n, 3) row by row, then U and Ω."""
+    nodes = layer.nodes
+    n = len(nodes)
+    system = np.zeros((3 * n + 6, 3 * n + 6))
+    system[:3 * n, :3 * n] = layer.matrix
+    system[:3 * n, 3 * n:] = -rigid_velocity_basis(nodes, centre)
+    system[3 * n:3 * n + 3, :3 * n] = np.kron(layer.areas, np.eye(3))
+    arms = cross_matrix(layer.moment_arms(centre))  # (n, 3, 3)
+    system[3 * n + 3:, :3 * n] = arms.transpose(1, 0, 2).reshape(3, 3 * n)
+    return system
+
+
 def solve_mobility(mesh, *, wall, centre, deformation_velocity=None, force=None, torque=None,
-                   background_flow=None, quadrature=None, layer=None):
+                   background_flow=None, quadrature=None, layer=None, factor=None):
     """The mobility problem: rigid (U, Ω) of a body with prescribed deformation and loads.
 
     Unknowns q (n, 3), U, Ω; equations, µ = 1:
@@ -254,26 +331,22 @@ def solve_mobility(mesh, *, wall, centre, deformation_velocity=None, force=None,
     force, torque : (3,), optional, external force and torque on the body (e.g. a wall force)
     background_flow : callable, optional, u∞(points (n, 3)) -> (n, 3), a Stokes flow
     layer : SingleLayer, optional, an operator already assembled on this mesh
+    factor : LU factors of a nearby :func:`mobility_system` (the same body's in free space,
+        say), optional: then solved by GMRES preconditioned with them
+        (:func:`solve_preconditioned`), else by a fresh LU
     """
     if layer is None:
         layer = SingleLayer.assemble(mesh, wall=wall, quadrature=quadrature)
-    nodes = layer.nodes
-    n = len(nodes)
-    system = np.zeros((3 * n + 6, 3 * n + 6))
-    system[:3 * n, :3 * n] = layer.matrix
-    system[:3 * n, 3 * n:] = -rigid_velocity_basis(nodes, centre)
-    system[3 * n:3 * n + 3, :3 * n] = np.kron(layer.areas, np.eye(3))
-    arms = cross_matrix(layer.moment_arms(centre))  # (n, 3, 3)
-    system[3 * n + 3:, :3 * n] = arms.transpose(1, 0, 2).reshape(3, 3 * n)
-
+    n = len(layer.nodes)
+    system = mobility_system(layer, centre)
     rhs = np.zeros(3 * n + 6)
     if deformation_velocity is not None:
         rhs[:3 * n] += np.asarray(deformation_velocity, dtype=float).reshape(3 * n)
     if background_flow is not None:
-        rhs[:3 * n] -= np.asarray(background_flow(nodes), dtype=float).reshape(3 * n)
+        rhs[:3 * n] -= np.asarray(background_flow(layer.nodes), dtype=float).reshape(3 * n)
     if force is not None:
         rhs[3 * n:3 * n + 3] = force
     if torque is not None:
         rhs[3 * n + 3:] = torque
-    solution = solve_dense(system, rhs)
+    solution = solve_dense(system, rhs) if factor is None else solve_preconditioned(system, rhs, factor)
     return Mobility(solution[3 * n:3 * n + 3], solution[3 * n + 3:], solution[:3 * n].reshape(n, 3))

@@ -68,9 +68,10 @@ class VirtualPromastigote:
         return self.beat.shape(np.linspace(start, self.tip_parameter(phase), samples), phase)
 
     def flagellum(self, phase):
-        """Flagellum mesh at phase φ, cell frame. The meshes of the last few phases are kept
-        (meshes are immutable): a time step asks for the same phase several times, for the
-        gap to the wall, the mesh of the solve and the surface velocity."""
+        """Flagellum mesh at phase φ, cell frame. The meshes of the last phases are kept
+        (meshes are immutable, 35 kB for the study's cell): a time step asks for the same
+        phase several times, for the gap to the wall, the mesh of the solve and the surface
+        velocity, and a trajectory meets the phases of its steps again in every beat."""
         return _flagellum_mesh(self, float(phase))
 
     def mesh(self, t):
@@ -97,6 +98,11 @@ class VirtualPromastigote:
         return math.fmod(self.beat.frequency * t, 1.0) % 1.0
 
 
-@lru_cache(maxsize=16)
+#: a beat's worth of phases near the wall (up to about 60 steps) with the two neighbours of
+#: each that the surface velocity takes
+FLAGELLUM_MESHES_KEPT = 192
+
+
+@lru_cache(maxsize=FLAGELLUM_MESHES_KEPT)
 def _flagellum_mesh(swimmer, phase):
     return swimmer.morphology.flagellum_mesh(swimmer.centreline(phase))
