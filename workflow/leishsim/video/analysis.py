@@ -193,19 +193,26 @@ def fit_sine(x1, x2, wavelengths=(1.0, 30.0)):
     For each k the model is linear in (A cos φ, A sin φ, c); k is found by a scan of
     wavelengths in ``wavelengths`` (µm) and refined by Brent's method.
     """
-    design = lambda k: np.column_stack([np.sin(k * x1), np.cos(k * x1), np.ones_like(x1)])  # noqa: E731
-
-    def residual(k):
-        coefficients, *_ = np.linalg.lstsq(design(k), x2, rcond=None)
-        return np.sum((design(k) @ coefficients - x2) ** 2)
-
     grid = 2 * np.pi / np.geomspace(wavelengths[1], wavelengths[0], 120)
-    values = [residual(k) for k in grid]
+    values = _sine_fits(x1, x2, grid)[1]
     best = int(np.argmin(values))
     bracket = (grid[max(best - 1, 0)], grid[min(best + 1, len(grid) - 1)])
-    k = minimize_scalar(residual, bounds=bracket, method="bounded", options={"xatol": 1e-10}).x
-    (a, b, c), *_ = np.linalg.lstsq(design(k), x2, rcond=None)
-    return np.hypot(a, b), k, np.arctan2(b, a), c, np.sqrt(residual(k) / len(x1))
+    k = minimize_scalar(lambda k: _sine_fits(x1, x2, np.array([k]))[1][0], bounds=bracket, method="bounded",
+                        options={"xatol": 1e-10}).x
+    (a, b, c), residual = (value[0] for value in _sine_fits(x1, x2, np.array([k])))
+    return np.hypot(a, b), k, np.arctan2(b, a), c, np.sqrt(residual / len(x1))
+
+
+def _sine_fits(x1, x2, wavenumbers):
+    """The least-squares (A cos φ, A sin φ, c) of x2 ≈ A sin(k x1 + φ) + c at each k, and the
+    residual sum of squares: (K, 3) and (K,). All k at once (a batch of 3 × 3 normal
+    equations), the form the scan over 120 wavenumbers per frame needs to be fast."""
+    phases = np.outer(wavenumbers, x1)
+    design = np.stack([np.sin(phases), np.cos(phases), np.ones_like(phases)], axis=-1)  # (K, N, 3)
+    gram = np.einsum("kni,knj->kij", design, design)
+    coefficients = np.linalg.solve(gram, np.einsum("kni,n->ki", design, x2)[..., None])[..., 0]
+    residual = np.einsum("kni,ki->kn", design, coefficients) - x2
+    return coefficients, np.einsum("kn,kn->k", residual, residual)
 
 
 def tracking_tables(analysis):
