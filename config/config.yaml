@@ -136,6 +136,7 @@ video:
     low_snr: {photons_per_level: 5.0, read_noise: 3.0}
     defocus: {defocus: 0.5}
   bulk_montage_frames: 6
+  cells_per_job: 10
 
 # Your own videos, tracked like the synthetic ones: each entry
 #   - {name: my_cell, path: data/my_cell.avi, fps: 200, um_per_px: 0.1, condition: wild type}

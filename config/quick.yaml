@@ -93,6 +93,7 @@ sweeps:
 video:
   population: 6
   degraded_population: 3
+  cells_per_job: 4  # two batches of the default condition, one uneven
 
 validation:
   convergence_subdivisions: [1, 2, 3]

@@ -85,10 +85,21 @@ def path_without(tools, shadow):
     return os.pathsep.join(folders)
 
 
+#: the rules made in a loop, one per batch of cells (workflow/rules/video.smk), named
+#: <family>_<condition>_<batch>
+BATCH_RULES = re.compile(r"^(synthesise_videos|track_videos)_\w+_\d{3}$")
+
+
 def job_counts(dry_run_output):
-    """{rule: job count} from the "Job stats" table of a dry run."""
+    """{rule: job count} from the "Job stats" table of a dry run; the batch rules of a
+    family (:data:`BATCH_RULES`) counted together under the family's name."""
     table = dry_run_output.split("Job stats:")[1].split("total")[0]
-    return {name: int(count) for name, count in re.findall(r"^(\w+)\s+(\d+)\s*$", table, re.MULTILINE)}
+    counts = {}
+    for name, count in re.findall(r"^(\w+)\s+(\d+)\s*$", table, re.MULTILINE):
+        family = BATCH_RULES.match(name)
+        key = family.group(1) if family else name
+        counts[key] = counts.get(key, 0) + int(count)
+    return counts
 
 
 def copy_workflow(destination):

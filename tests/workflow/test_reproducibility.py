@@ -70,4 +70,4 @@ def test_editing_a_solver_source_reruns_the_solver_rules(quick_run):
     for rule in ("solver_validation", "drag_difference", "phase_plane_chunk", "long_time_run", "sweep_member",
                  "free_swimming", "beat_plane_tilt_rates"):
         assert rule in jobs, rule
-    assert "synthesise_video" not in jobs and "track_video" not in jobs
+    assert "synthesise_videos" not in jobs and "track_videos" not in jobs

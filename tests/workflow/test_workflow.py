@@ -16,7 +16,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from conftest import REPO, TEX_TOOLS, codec_of, copy_workflow, job_counts, path_without, requires_tex, snakemake
+from conftest import BATCH_RULES, REPO, TEX_TOOLS, codec_of, copy_workflow, job_counts, path_without, requires_tex, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -211,8 +211,8 @@ def test_editing_the_phase_plane_plot_reruns_only_the_phase_plane_figures(quick_
 def test_editing_the_waveform_analysis_reruns_the_figures_it_computes(quick_run):
     """video/analysis.py computes the spectrum and the fits behind Figs. 4b and 4c."""
     planned = rules_planned_after_editing(quick_run, "video/analysis.py")
-    assert {"track_video", "fourier_spectrum_figure", "model_beat_figure", "beat_parameters_table"} <= set(planned)
-    assert not {"synthesise_video", "phase_plane_figure", "long_time_run"} & set(planned)
+    assert {"track_videos", "fourier_spectrum_figure", "model_beat_figure", "beat_parameters_table"} <= set(planned)
+    assert not {"synthesise_videos", "phase_plane_figure", "long_time_run"} & set(planned)
 
 
 def _imported_package_files(scripts):
@@ -255,12 +255,19 @@ def test_every_rule_lists_exactly_the_package_modules_its_script_imports(tmp_pat
     assert run.returncode == 0, run.stderr[-4000:]
     scripts = {}
     for smk in (REPO / "workflow" / "rules").glob("*.smk"):
+        text = smk.read_text()
         for name, script in re.findall(r'^rule (\w+):\n(?:(?!rule ).*\n)*?    script:\n\s+"\.\./scripts/(\w+\.py)"',
-                                       smk.read_text(), re.MULTILINE):
+                                       text, re.MULTILINE):
+            scripts[name] = REPO / "workflow" / "scripts" / script
+        # the rules made in a loop, one per batch (BATCH_RULES): by their family
+        for name, script in re.findall(r'^ +rule:\n +name:\n +f"(\w+?)_\{condition\}_\{batch:03d\}"\n'
+                                       r'(?:(?! +rule:).*\n)*? +script:\n\s+"\.\./scripts/(\w+\.py)"',
+                                       text, re.MULTILINE):
             scripts[name] = REPO / "workflow" / "scripts" / script
     imported = _imported_package_files(sorted(set(scripts.values())))
     jobs = re.findall(r"^rule (\w+):\n    input: (.*)$", run.stdout, re.MULTILINE)
-    jobs = [(name, inputs) for name, inputs in jobs if name != "all"]
+    jobs = [(BATCH_RULES.match(name).group(1) if BATCH_RULES.match(name) else name, inputs)
+            for name, inputs in jobs if name != "all"]
     assert {name for name, _ in jobs} == set(scripts)
     for name, inputs in jobs:
         listed = {path for path in inputs.split(", ") if path.startswith("workflow/leishsim/")}

@@ -48,6 +48,15 @@ def population(condition):
     return [f"cell_{k:03d}" for k in range(size)]
 
 
+def video_batches(condition):
+    """The population's cells in the batches that one synthesis or tracking job takes
+    (config video: cells_per_job): a video takes seconds, about as long as a job's
+    start-up, so single-video jobs would spend half their time starting."""
+    cells = population(condition)
+    size = config["video"]["cells_per_job"]
+    return [cells[first:first + size] for first in range(0, len(cells), size)]
+
+
 def tracked(condition):
     return [f"results/tracking/{condition}/{cell}_beat.parquet" for cell in population(condition)]
 

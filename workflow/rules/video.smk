@@ -1,58 +1,66 @@
 # From microscopy video to beat parameters (issue 5): synthetic populations with ground
-# truth, one job per video for synthesis and for tracking, and the study's Fig. 1 and
+# truth, synthesised and tracked in batches of cells, and the study's Fig. 1 and
 # Fig. 4 (beat-parameter table, Fourier spectrum, model beat against the data).
 
-rule synthesise_video:
-    input:
-        sources=script_sources("synthesise_video.py"),
-    output:
-        video="results/videos/{condition}/{cell}.avi",
-        truth="results/videos/{condition}/{cell}_truth.parquet",
-    wildcard_constraints:
-        condition=CONDITION_PATTERN,
-        cell=r"cell_\d{3}",
-    params:
-        video=config["video"],
-    log:
-        "results/logs/synthesise_video/{condition}_{cell}.log",
-    conda:
-        "../../envs/leishsim.yaml"
-    script:
-        "../scripts/synthesise_video.py"
+# One synthesis and one tracking job per batch of cells (video_batches): rules made in a
+# loop, since a job's outputs, one set per cell, cannot be a function of its wildcards.
+for condition in config["video"]["conditions"]:
+    for batch, cells in enumerate(video_batches(condition)):
 
+        rule:
+            name:
+                f"synthesise_videos_{condition}_{batch:03d}"
+            input:
+                sources=script_sources("synthesise_video.py"),
+            output:
+                videos=[f"results/videos/{condition}/{cell}.avi" for cell in cells],
+                truths=[f"results/videos/{condition}/{cell}_truth.parquet" for cell in cells],
+            params:
+                video=config["video"],
+                condition=condition,
+                cells=cells,
+            log:
+                f"results/logs/synthesise_video/{condition}_{batch:03d}.log",
+            conda:
+                "../../envs/leishsim.yaml"
+            script:
+                "../scripts/synthesise_video.py"
 
-rule track_video:
-    input:
-        video="results/videos/{condition}/{cell}.avi",
-        truth="results/videos/{condition}/{cell}_truth.parquet",
-        sources=script_sources("track_video.py"),
-    output:
-        beat="results/tracking/{condition}/{cell}_beat.parquet",
-        waveform="results/tracking/{condition}/{cell}_waveform.parquet",
-        spectrum="results/tracking/{condition}/{cell}_spectrum.parquet",
-        fits="results/tracking/{condition}/{cell}_fits.parquet",
-    wildcard_constraints:
-        condition=CONDITION_PATTERN,
-        cell=r"cell_\d{3}",
-    log:
-        "results/logs/track_video/{condition}_{cell}.log",
-    conda:
-        "../../envs/leishsim.yaml"
-    script:
-        "../scripts/track_video.py"
+        rule:
+            name:
+                f"track_videos_{condition}_{batch:03d}"
+            input:
+                videos=[f"results/videos/{condition}/{cell}.avi" for cell in cells],
+                truths=[f"results/videos/{condition}/{cell}_truth.parquet" for cell in cells],
+                sources=script_sources("track_video.py"),
+            output:
+                beats=[f"results/tracking/{condition}/{cell}_beat.parquet" for cell in cells],
+                waveforms=[f"results/tracking/{condition}/{cell}_waveform.parquet" for cell in cells],
+                spectra=[f"results/tracking/{condition}/{cell}_spectrum.parquet" for cell in cells],
+                fits=[f"results/tracking/{condition}/{cell}_fits.parquet" for cell in cells],
+            params:
+                condition=condition,
+                names=cells,
+            log:
+                f"results/logs/track_video/{condition}_{batch:03d}.log",
+            conda:
+                "../../envs/leishsim.yaml"
+            script:
+                "../scripts/track_video.py"
 
 
 rule track_user_video:
     input:
-        video=lambda wildcards: USER_VIDEOS[wildcards.name]["path"],
+        videos=lambda wildcards: [USER_VIDEOS[wildcards.name]["path"]],
         sources=script_sources("track_video.py"),
     output:
-        beat="results/tracking/user/{name}_beat.parquet",
-        waveform="results/tracking/user/{name}_waveform.parquet",
-        spectrum="results/tracking/user/{name}_spectrum.parquet",
-        fits="results/tracking/user/{name}_fits.parquet",
+        beats=["results/tracking/user/{name}_beat.parquet"],
+        waveforms=["results/tracking/user/{name}_waveform.parquet"],
+        spectra=["results/tracking/user/{name}_spectrum.parquet"],
+        fits=["results/tracking/user/{name}_fits.parquet"],
     params:
         video=lambda wildcards: USER_VIDEOS[wildcards.name],
+        names=lambda wildcards: [wildcards.name],
     log:
         "results/logs/track_video/user_{name}.log",
     conda:

@@ -352,6 +352,14 @@ properties:
         type: integer
         minimum: 1
         default: 6
+      cells_per_job:
+        description: >
+          Videos synthesised, and tracked, by one job. A video takes seconds, about as long
+          as a job's start-up, so batches save time on one machine; 1 spreads them widest
+          on a cluster.
+        type: integer
+        minimum: 1
+        default: 10
   videos:
     description: Users' own videos, each tracked and analysed like the synthetic ones.
     type: array

@@ -1,4 +1,4 @@
-"""Render one synthetic video of the population with its ground truth."""
+"""Render a batch of the population's synthetic videos, each with its ground truth."""
 
 from dataclasses import asdict
 
@@ -9,11 +9,12 @@ from leishsim.video.population import population_video
 from leishsim.video.synth import render_video
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
-    settings = snakemake.params.video
-    condition, cell_id = snakemake.wildcards.condition, snakemake.wildcards.cell
-    cell, imaging, seed, truth_row = population_video(settings, condition, cell_id)
-    frames, truth = render_video(cell, imaging, seed)
-    write_avi(snakemake.output.video, frames, imaging.fps)
-    table = truth["centreline"].merge(truth["frames"], on="frame")
-    write_table(table, snakemake.output.truth, sort_by=["frame", "index"],
-                parameters={"imaging": asdict(imaging), "cell": asdict(cell), "truth": truth_row, "seed": seed})
+    settings, condition = snakemake.params.video, snakemake.params.condition
+    for cell_id, video, truth_path in zip(snakemake.params.cells, snakemake.output.videos, snakemake.output.truths):
+        cell, imaging, seed, truth_row = population_video(settings, condition, cell_id)
+        frames, truth = render_video(cell, imaging, seed)
+        write_avi(video, frames, imaging.fps)
+        table = truth["centreline"].merge(truth["frames"], on="frame")
+        write_table(table, truth_path, sort_by=["frame", "index"],
+                    parameters={"imaging": asdict(imaging), "cell": asdict(cell), "truth": truth_row, "seed": seed})
+        print(f"{condition} {cell_id}: {video}")

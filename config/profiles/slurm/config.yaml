@@ -21,5 +21,3 @@ set-resources:
     runtime: 240
   sweep_member:
     runtime: 120
-  track_video:
-    runtime: 30

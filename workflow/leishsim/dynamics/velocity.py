@@ -3,10 +3,14 @@
 The solve is done in the cell frame. There the body is rigid and the flagellum's shape
 depends on the beat phase alone, so everything about the swimmer's own surface, its
 mesh, its surface velocity and its free-space single-layer operator, is a function of
-the phase (:func:`phase_state`, kept for the last few dozen phases met). Only the wall
-image changes with the position and orientation: each solve assembles the image part
-on the placed mesh and adds it, rotated into the cell frame
-(:meth:`~leishsim.stokes.solve.SingleLayer.near_wall`). A trajectory whose step divides
+the phase (:func:`phase_state`, kept for the last few dozen phases met), and so is the
+LU factorisation of its free-space mobility system. Only the wall image changes with the
+position and orientation: each solve assembles the image part on the placed mesh and
+adds it, rotated into the cell frame
+(:meth:`~leishsim.stokes.solve.SingleLayer.near_wall`), and solves the system by GMRES
+preconditioned with the free-space factor (:func:`~leishsim.stokes.solve.solve_preconditioned`):
+about 5 iterations far from the wall, 15–20 at a gap of 0.05, each O(n²) where a fresh
+LU is O(n³). A trajectory whose step divides
 the beat period (:mod:`leishsim.dynamics.integrate`) and a phase plane evaluated at
 fixed phases meet the same phases again and again, and build each of them once.
 """
@@ -20,7 +24,7 @@ from leishsim.geometry import TriangleMesh
 from leishsim.stokes.solve import SingleLayer, dense_factor, mobility_system, solve_mobility
 
 #: phases whose state is kept: 20 steps per beat and their halves near the wall fit,
-#: at about 8 MB each for the study's cell
+#: at about 16 MB each for the study's cell (the free-space matrix and its factors)
 PHASE_STATES_KEPT = 48
 
 

@@ -49,6 +49,15 @@ the element's centroid:
   the image integrated on points chosen by its own distance was measured 5 and 10 times
   less accurate). Every farther element takes the far rule: at 10 sizes its error is far
   below that of the Stokeslet's own far rule at 5.
+
+How it runs: the rule of every pair is decided first (``_pair_rules``). The pairs on a
+whole-element Gauss rule, about 97 % of them for the study's cell, are integrated a block
+of 32 collocation points at a time: the kernel at one quadrature point for the whole
+block, from scalars (``*_components`` of leishsim.stokes.kernels), which the compiler
+turns into vector instructions; the few pairs that need subdivision or Duffy's rule are
+integrated one by one. The block form made the wall image of the study's cell 2.6 times
+faster far from the wall and 1.6-1.9 times at a gap of 0.05, with the same values to
+round-off (measured against the pair-by-pair loop of commit 28d0377, one thread).
 """
 
 import numpy as np
