@@ -368,11 +368,13 @@ def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, d
         sums = np.zeros((n, 9, block))
         K = np.empty((9, block))
         for e in range(m):
-            near = False
+            far = near = False  # a rule no pair of the block takes is skipped
             for c in range(block):
+                far = far or rules[e, first + c] == FAR
                 near = near or rules[e, first + c] == REGULAR
-            _add_rule_on_block(kind, x, rules[e, first:first + block], FAR, far_points[e], far_samples[e],
-                               faces[e], K, sums)
+            if far:
+                _add_rule_on_block(kind, x, rules[e, first:first + block], FAR, far_points[e], far_samples[e],
+                                   faces[e], K, sums)
             if near:
                 _add_rule_on_block(kind, x, rules[e, first:first + block], REGULAR, points[e], samples[e],
                                    faces[e], K, sums)
