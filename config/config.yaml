@@ -28,6 +28,7 @@ drag_difference:
   theta_over_pi: [0.2, 0.3, 0.4, 0.5]
   body_lengths: [0.11, 0.44, 0.77, 1.1]
   body_length_theta_over_pi: 0.4
+  elements: [curved, flat]
 
 phase_planes:
   n_phases: 16
@@ -89,17 +90,72 @@ long_time:
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.6, beats: 30, wall_force: 0.0}
     deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 40, wall_force: 0.0}
     deflection_tip_first: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 160, wall_force: 10000.0}
-    alignment_default: {mode: puller, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1, beats: 60, wall_force: 10000.0}
-    alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1,
-                        beats: 60, wall_force: 10000.0}
-    alignment_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, tilt_over_pi: 0.1, beats: 60,
-                                wall_force: 0.0}
-    alignment_reduced_passive: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.35, h: 1.4,
-                                tilt_over_pi: 0.1, beats: 60, wall_force: 0.0}
+    # the pusher near the wall (§3.4-3.5): without the force, and arriving from further out with
+    # it, at two start phases; the same at half the step for its first 20 beats
+    pusher_no_force: {mode: pusher, theta_over_pi: 0.5, h: 0.5, beats: 150, wall_force: 0.0}
+    pusher_arriving: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 200, wall_force: 10000.0}
+    pusher_arriving_half_beat: {mode: pusher, theta_over_pi: 0.55, h: 0.8, start_phase: 0.5, beats: 200,
+                                wall_force: 10000.0}
+    pusher_arriving_half_step: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 20, wall_force: 10000.0,
+                                steps_per_beat: 40}
+    # beat-plane alignment (§3.2): tip first and parallel, roll 0.1π and 0.25π, default body and
+    # 1/100 of its volume, with and without the force
+    alignment_tip_roll10_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                         beats: 60, wall_force: 10000.0}
+    alignment_tip_roll10_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                           beats: 60, wall_force: 0.0}
+    alignment_tip_roll10_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                         body_volume_factor: 0.01, beats: 60, wall_force: 10000.0}
+    alignment_tip_roll10_reduced_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                           body_volume_factor: 0.01, beats: 60, wall_force: 0.0}
+    alignment_tip_roll25_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                         beats: 60, wall_force: 10000.0}
+    alignment_tip_roll25_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                           beats: 60, wall_force: 0.0}
+    alignment_tip_roll25_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                         body_volume_factor: 0.01, beats: 60, wall_force: 10000.0}
+    alignment_tip_roll25_reduced_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                           body_volume_factor: 0.01, beats: 60, wall_force: 0.0}
+    alignment_parallel_roll10_default_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                              beats: 60, wall_force: 10000.0}
+    alignment_parallel_roll10_default_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                                beats: 60, wall_force: 0.0}
+    alignment_parallel_roll10_reduced_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                              body_volume_factor: 0.01, beats: 60, wall_force: 10000.0}
+    alignment_parallel_roll10_reduced_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                                body_volume_factor: 0.01, beats: 60, wall_force: 0.0}
+    alignment_parallel_roll25_default_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                              beats: 60, wall_force: 10000.0}
+    alignment_parallel_roll25_default_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                                beats: 60, wall_force: 0.0}
+    alignment_parallel_roll25_reduced_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                              body_volume_factor: 0.01, beats: 60, wall_force: 10000.0}
+    alignment_parallel_roll25_reduced_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                                body_volume_factor: 0.01, beats: 60, wall_force: 0.0}
   trajectory_figure: [puller_parallel, deflection_tip_first, pusher_parallel]
-  alignment_figure: [alignment_default, alignment_reduced, alignment_default_passive, alignment_reduced_passive]
+  pusher_figure: [pusher_no_force, pusher_arriving, pusher_arriving_half_beat, pusher_arriving_half_step,
+                  pusher_parallel]
+  step_check: {production: pusher_arriving, refined: pusher_arriving_half_step}
+  alignment_figure: [
+    alignment_tip_roll10_default_force,
+    alignment_tip_roll10_default_passive,
+    alignment_tip_roll10_reduced_force,
+    alignment_tip_roll10_reduced_passive,
+    alignment_tip_roll25_default_force,
+    alignment_tip_roll25_default_passive,
+    alignment_tip_roll25_reduced_force,
+    alignment_tip_roll25_reduced_passive,
+    alignment_parallel_roll10_default_force,
+    alignment_parallel_roll10_default_passive,
+    alignment_parallel_roll10_reduced_force,
+    alignment_parallel_roll10_reduced_passive,
+    alignment_parallel_roll25_default_force,
+    alignment_parallel_roll25_default_passive,
+    alignment_parallel_roll25_reduced_force,
+    alignment_parallel_roll25_reduced_passive,
+  ]
   alignment_rates:
-    runs: [alignment_default, alignment_reduced]
+    runs: [alignment_tip_roll10_default_force, alignment_tip_roll10_reduced_force]
     theta_over_pi: [0.3, 0.35, 0.4, 0.45, 0.5]
     h: [0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.7, 2.0]
   movies: [collision, deflection_passive, puller_parallel, pusher_parallel]
@@ -149,6 +205,17 @@ validation:
     - [6, 25, 1]
     - [12, 49, 3]
     - [24, 97, 7]
+  # the beat-averaged (ḣ, θ̇) just above contact, on finer flagellum meshes and a finer near-wall quadrature
+  near_contact:
+    configurations:
+      - {mode: puller, theta_over_pi: 0.5, gap: 0.005}
+      - {mode: puller, theta_over_pi: 0.35, gap: 0.005}
+      - {mode: pusher, theta_over_pi: 0.5, gap: 0.003}
+      - {mode: puller, theta_over_pi: 0.35, gap: 0.5}
+    flagellum_meshes: [[6, 25, 1], [12, 49, 2], [18, 73, 3]]
+    refined_quadrature: {near_factor: 2.0, max_depth: 9, far_factor: 8.0, joint_factor: 16.0}
+    n_phases: 8
+    tolerance: 0.01
 
 figures:
   dpi: 300

@@ -65,13 +65,44 @@ long_time:
     collision_steep: {mode: puller, theta_over_pi: 0.2, h: 1.1, beats: 1, wall_force: 0.0}
     deflection_passive: {mode: puller, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 0.0}
     deflection_tip_first: {mode: puller, theta_over_pi: 0.35, h: 1.4, beats: 1, wall_force: 10000.0}
-    alignment_default: {mode: puller, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1, beats: 1, wall_force: 10000.0}
-    alignment_reduced: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1,
-                        beats: 1, wall_force: 10000.0}
-    alignment_default_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, tilt_over_pi: 0.1, beats: 1,
-                                wall_force: 0.0}
-    alignment_reduced_passive: {mode: puller, body_volume_factor: 0.01, theta_over_pi: 0.5, h: 0.8,
-                                tilt_over_pi: 0.1, beats: 1, wall_force: 0.0}
+    pusher_no_force: {mode: pusher, theta_over_pi: 0.5, h: 0.6, beats: 1, wall_force: 0.0}
+    pusher_arriving: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 1.5, wall_force: 10000.0}
+    pusher_arriving_half_beat: {mode: pusher, theta_over_pi: 0.55, h: 0.8, start_phase: 0.5, beats: 0.5,
+                                wall_force: 10000.0}
+    pusher_arriving_half_step: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 1.5, wall_force: 10000.0,
+                                steps_per_beat: 12}
+    alignment_tip_roll10_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                         beats: 0.25, wall_force: 10000.0}
+    alignment_tip_roll10_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                           beats: 0.25, wall_force: 0.0}
+    alignment_tip_roll10_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                         body_volume_factor: 0.01, beats: 0.25, wall_force: 10000.0}
+    alignment_tip_roll10_reduced_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                           body_volume_factor: 0.01, beats: 0.25, wall_force: 0.0}
+    alignment_tip_roll25_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                         beats: 0.25, wall_force: 10000.0}
+    alignment_tip_roll25_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                           beats: 0.25, wall_force: 0.0}
+    alignment_tip_roll25_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                         body_volume_factor: 0.01, beats: 0.25, wall_force: 10000.0}
+    alignment_tip_roll25_reduced_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.25,
+                                           body_volume_factor: 0.01, beats: 0.25, wall_force: 0.0}
+    alignment_parallel_roll10_default_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                              beats: 1, wall_force: 10000.0}
+    alignment_parallel_roll10_default_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                                beats: 1, wall_force: 0.0}
+    alignment_parallel_roll10_reduced_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                              body_volume_factor: 0.01, beats: 1, wall_force: 10000.0}
+    alignment_parallel_roll10_reduced_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.1,
+                                                body_volume_factor: 0.01, beats: 1, wall_force: 0.0}
+    alignment_parallel_roll25_default_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                              beats: 0.25, wall_force: 10000.0}
+    alignment_parallel_roll25_default_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                                beats: 0.25, wall_force: 0.0}
+    alignment_parallel_roll25_reduced_force: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                              body_volume_factor: 0.01, beats: 0.25, wall_force: 10000.0}
+    alignment_parallel_roll25_reduced_passive: {mode: puller, theta_over_pi: 0.5, h: 0.8, roll_over_pi: 0.25,
+                                                body_volume_factor: 0.01, beats: 0.25, wall_force: 0.0}
   alignment_rates:
     theta_over_pi: [0.35, 0.5]
     h: [0.8, 1.4]
@@ -100,6 +131,12 @@ validation:
   tube_resolutions:
     - [6, 25, 1]
     - [12, 49, 3]
+  near_contact:
+    configurations:
+      - {mode: puller, theta_over_pi: 0.5, gap: 0.005}
+    flagellum_meshes: [[6, 11, 1], [8, 15, 1], [10, 19, 1]]
+    refined_quadrature: {near_factor: 2.0, max_depth: 9}
+    n_phases: 2
 
 figures:
   dpi: 100

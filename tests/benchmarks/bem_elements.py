@@ -12,13 +12,9 @@ import time
 
 import numpy as np
 
-from leishsim.geometry import TriangleMesh, ellipsoid, icosphere
+from leishsim.geometry import ellipsoid, icosphere
 from leishsim.stokes import exact
 from leishsim.stokes.solve import resistance_matrix
-
-
-def flat(mesh):
-    return TriangleMesh(mesh.vertices, mesh.faces)
 
 
 def errors_and_time(mesh_of, case):
@@ -50,7 +46,7 @@ def main():
     print(f"{'case':32s} {'elements':>8s} {'flat error':>11s} {'curved error':>13s} {'flat s':>8s} {'curved s':>9s}")
     for subdivisions in (1, 2, 3):
         for name, case in cases(subdivisions).items():
-            flat_error, flat_time = errors_and_time(flat, case)
+            flat_error, flat_time = errors_and_time(lambda m: m.flattened(), case)
             curved_error, curved_time = errors_and_time(lambda m: m, case)
             print(f"{name:32s} {20 * 4**subdivisions:8d} {flat_error:11.2e} {curved_error:13.2e} "
                   f"{flat_time:8.3f} {curved_time:9.3f}")

@@ -23,6 +23,7 @@ import numba  # noqa: E402 (after the thread limit)
 
 import leishsim.dynamics.integrate as integrate  # noqa: E402
 import leishsim.dynamics.velocity as velocity  # noqa: E402
+from leishsim.analysis.run_spec import RunSpec  # noqa: E402
 from leishsim.analysis.runs import run_swimmer, simulate_run  # noqa: E402
 from leishsim.swimmer import Morphology  # noqa: E402
 
@@ -54,18 +55,20 @@ def main(beats=2.0):
     counted = CountedVelocity(integrate.instantaneous_velocity)
     integrate.instantaneous_velocity = counted
     # compile and warm up outside the timing
-    simulate_run(run_swimmer(swimmer, beat, RUNS["bulk (h = 2, θ = π/2, no force)"] | {"beats": 0.05}),
-                 {**RUNS["bulk (h = 2, θ = π/2, no force)"], "beats": 0.05}, steps_per_beat=STEPS_PER_BEAT)
+    warm_up = RunSpec.from_config({**RUNS["bulk (h = 2, θ = π/2, no force)"], "beats": 0.05},
+                                  steps_per_beat=STEPS_PER_BEAT)
+    simulate_run(run_swimmer(swimmer, beat, warm_up), warm_up)
     lu = lu_seconds_default_threads(size)
     print(f"yardstick: scipy.linalg.lu_factor of {size} x {size}, default threads: {1e3 * lu:.1f} ms")
     numba.set_num_threads(1)  # as in a long_time_run job
-    for name, run in RUNS.items():
-        cell = run_swimmer(swimmer, beat, run)
+    for name, entry in RUNS.items():
+        cell = run_swimmer(swimmer, beat, RunSpec.from_config({**entry, "beats": 1.0}, steps_per_beat=STEPS_PER_BEAT))
         velocity._phase_state.cache_clear()  # the first beat builds every phase state
         for label, beats_run in (("first beat", 1.0), (f"next {beats:g} beats", beats)):
             counted.calls = 0
             start = time.perf_counter()
-            trajectory = simulate_run(cell, {**run, "beats": beats_run}, steps_per_beat=STEPS_PER_BEAT)
+            run = RunSpec.from_config({**entry, "beats": beats_run}, steps_per_beat=STEPS_PER_BEAT)
+            trajectory = simulate_run(cell, run)
             seconds = (time.perf_counter() - start) / beats_run
             solves = counted.calls / beats_run
             print(f"{name}, {label}: {seconds:.2f} s per beat = {seconds / lu:.0f} LU equivalents, "

@@ -1,28 +1,30 @@
-"""Reading long-time trajectories: phase-plane coordinates, beat averages, outcomes, the
-contact point on the mesh, and the swimmers of run specs."""
+"""Reading long-time trajectories: the configuration (h, θ, ψ), running period means,
+outcomes, the contact point on the mesh, the step comparison, and run specs."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from leishsim.analysis.long_time import (beat_averaged_path, classify, contact_point, long_time_table_latex,
-                                         planar_path, run_summary, start_and_end_meshes, sweep_ends)
-from leishsim.analysis.runs import run_swimmer
+from leishsim.analysis.long_time import (classify, configuration_path, contact_point, long_time_table_latex,
+                                         run_summary, running_mean_difference, running_period_mean,
+                                         start_and_end_meshes, sweep_ends)
 from leishsim.analysis.phase_plane import contact_height
+from leishsim.analysis.run_spec import RunSpec, step_check_runs
+from leishsim.analysis.runs import run_swimmer
 from leishsim.swimmer import Morphology, VirtualPromastigote
-from leishsim.swimmer.frames import beat_plane_tilt, planar_orientation, tilted_orientation
+from leishsim.swimmer.frames import rolled_orientation
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
 CELL = VirtualPromastigote(COARSE)
 PERIOD = CELL.period
 
 
-def table(t, h, theta, tilt=None, status="completed"):
-    """A trajectory table with x0 = (h, 0, 0) and the tilted planar orientation."""
-    tilt = np.zeros_like(t) if tilt is None else tilt
+def table(t, h, theta, roll=None, status="completed"):
+    """A trajectory table with x0 = (h, 0, 0) and the rolled orientation."""
+    roll = np.zeros_like(t) if roll is None else roll
     rows = []
-    for time, height, angle, turn in zip(t, h, theta, tilt):
-        Q = tilted_orientation(angle, turn)
+    for time, height, angle, turn in zip(t, h, theta, roll):
+        Q = rolled_orientation(angle, turn)
         row = {"t": time, "x0_1": height, "x0_2": 0.0, "x0_3": 0.0, "status": "running", "min_gap": 1.0}
         row.update({f"q_{i + 1}{j + 1}": Q[i, j] for i in range(3) for j in range(3)})
         rows.append(row)
@@ -31,26 +33,43 @@ def table(t, h, theta, tilt=None, status="completed"):
     return frame
 
 
-def test_planar_path_recovers_height_angle_and_tilt():
+def test_configuration_path_recovers_height_angle_and_roll_separately():
     t = np.linspace(0, 1, 5)
-    path = planar_path(table(t, 1 + t, np.pi * (0.3 + 0.1 * t), 0.2 * t))
+    path = configuration_path(table(t, 1 + t, np.pi * (0.3 + 0.1 * t), 0.2 * t))
     assert np.allclose(path["h"], 1 + t)
-    assert np.allclose(path["theta"], np.pi * (0.3 + 0.1 * t))
-    # at θ = 0.3π a turn ψ about the cell axis tilts the beat plane by arcsin(sin ψ sin θ)
-    assert np.allclose(path["tilt"], np.arcsin(np.sin(0.2 * t) * np.sin(np.pi * (0.3 + 0.1 * t))))
+    assert np.allclose(path["theta"], np.pi * (0.3 + 0.1 * t), rtol=1e-13)
+    assert np.allclose(path["roll"], 0.2 * t, rtol=1e-13, atol=1e-15)
 
 
-def test_tilt_is_zero_for_the_planar_configuration_and_the_turn_when_parallel():
-    assert beat_plane_tilt(planar_orientation(0.7)) == pytest.approx(0.0, abs=1e-15)
-    assert beat_plane_tilt(tilted_orientation(np.pi / 2, 0.3)) == pytest.approx(0.3, rel=1e-12)
+def test_roll_stays_continuous_through_a_half_turn():
+    t = np.linspace(0, 1, 41)
+    path = configuration_path(table(t, np.ones_like(t), np.full_like(t, 0.4 * np.pi), 0.9 * np.pi + 0.3 * t))
+    assert np.allclose(path["roll"], 0.9 * np.pi + 0.3 * t, rtol=1e-12)
 
 
-def test_beat_average_removes_the_beat_and_keeps_the_drift():
+def test_running_mean_removes_the_beat_and_keeps_the_drift():
     t = np.linspace(0.0, 6 * PERIOD, 601)
     h = 0.8 + 0.05 * t + 0.02 * np.sin(2 * np.pi * t / PERIOD + 0.4)
-    averaged = beat_averaged_path(planar_path(table(t, h, np.full_like(t, 1.5))), PERIOD)
+    averaged = running_period_mean(configuration_path(table(t, h, np.full_like(t, 1.5))), PERIOD)
     assert averaged["t"].iloc[0] == pytest.approx(PERIOD / 2, rel=1e-9)
     assert np.allclose(averaged["h"], 0.8 + 0.05 * averaged["t"], atol=1e-5)
+
+
+def test_running_mean_difference_measures_the_gap_between_two_runs():
+    """A run whose h differs from the reference's by 0.01 t (and whose θ, ψ do not), over
+    the reference's shorter span."""
+    t = np.linspace(0.0, 6 * PERIOD, 601)
+    wobble = 0.02 * np.sin(2 * np.pi * t / PERIOD)
+    run = table(t, 0.8 + wobble + 0.01 * t, np.full_like(t, 1.5), np.full_like(t, 0.3))
+    short = t <= 4 * PERIOD
+    reference = table(t[short], 0.8 + wobble[short], np.full_like(t[short], 1.5), np.full_like(t[short], 0.3))
+    difference = running_mean_difference(run, reference, PERIOD)
+    assert difference["beats"] == pytest.approx(3.0, abs=0.02)
+    assert difference["max_difference_h"] == pytest.approx(0.01 * 3.5 * PERIOD, rel=1e-3)
+    assert difference["final_difference_h"] == difference["max_difference_h"]
+    assert difference["max_difference_theta_over_pi"] < 1e-12 and difference["max_difference_roll_over_pi"] < 1e-12
+    with pytest.raises(ValueError, match="more than one period"):
+        running_mean_difference(run, table(t[:10], 0.8 + wobble[:10], np.ones(10)), PERIOD)
 
 
 @pytest.mark.parametrize("h, turn, status, outcome", [
@@ -81,14 +100,53 @@ def test_start_and_end_meshes_follow_the_trajectory():
     assert np.allclose(shift, [1.0, 0.0, 0.0], atol=1e-12)
 
 
+def spec(**changes):
+    return RunSpec.from_config({"mode": "puller", "theta_over_pi": 0.35, "h": 1.4, "beats": 2, "wall_force": 0.0,
+                                **changes}, steps_per_beat=20)
+
+
 def test_run_swimmer_applies_the_morphology_keys():
     base = {"body_length": 1.1, "body_diameter": 0.35}
-    longer = run_swimmer(base, {}, {"mode": "puller", "body_length": 1.7}).morphology
+    longer = run_swimmer(base, {}, spec(body_length=1.7)).morphology
     assert longer.body_length == 1.7 and longer.body_diameter == pytest.approx(1.7 * 0.35 / 1.1)
-    stubby = run_swimmer(base, {}, {"mode": "pusher", "aspect_ratio": 2.0})
+    stubby = run_swimmer(base, {}, spec(mode="pusher", aspect_ratio=2.0))
     assert stubby.beat.mode == "pusher" and stubby.morphology.body_diameter == pytest.approx(0.55)
-    small = run_swimmer(base, {}, {"mode": "puller", "body_volume_factor": 0.01}).morphology
+    small = run_swimmer(base, {}, spec(body_volume_factor=0.01)).morphology
     assert small.body_length * small.body_diameter**2 == pytest.approx(0.01 * 1.1 * 0.35**2)
+
+
+def test_run_spec_fills_its_defaults_once_and_round_trips():
+    run = spec()
+    assert (run.roll_over_pi, run.start_phase, run.steps_per_beat, run.body_length) == (0.0, 0.0, 20, None)
+    assert RunSpec.from_config(run.as_config()) == run and "body_length" not in run.as_config()
+    assert spec(steps_per_beat=40).steps_per_beat == 40  # the run's own step wins
+    assert run.with_values(wall_force=3e3).wall_force == 3e3 and run.theta == pytest.approx(0.35 * np.pi)
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({"tilt_over_pi": 0.1}, r"unknown keys \['tilt_over_pi'\]"),
+    ({"mode": "swimmer"}, "mode must be 'puller' or 'pusher'"),
+    ({"h": 0.0}, "h must be positive"),
+    ({"start_phase": 1.0}, r"start_phase must be in \[0, 1\)"),
+    ({"steps_per_beat": 1}, "steps_per_beat must be an integer ≥ 2"),
+    ({"wall_force": -1.0}, "wall_force must be ≥ 0"),
+    ({"body_volume_factor": 0.0}, "body_volume_factor must be positive"),
+])
+def test_bad_run_specs_are_refused_by_name(changes, message):
+    with pytest.raises(ValueError, match=message):
+        spec(**changes)
+    with pytest.raises(ValueError, match=r"missing keys \['beats'\]"):
+        RunSpec.from_config({"mode": "puller", "theta_over_pi": 0.3, "h": 1.0, "wall_force": 0.0}, steps_per_beat=2)
+
+
+def test_step_check_needs_the_same_run_at_more_steps():
+    runs = {"coarse": spec(beats=20), "fine": spec(beats=5, steps_per_beat=40), "other": spec(h=1.0, steps_per_beat=40)}
+    assert step_check_runs(runs, production="coarse", refined="fine") == (runs["coarse"], runs["fine"])
+    for production, refined in (("coarse", "other"), ("fine", "coarse")):
+        with pytest.raises(ValueError, match="must differ in steps_per_beat"):
+            step_check_runs(runs, production=production, refined=refined)
+    with pytest.raises(ValueError, match=r"lacks: \['missing'\]"):
+        step_check_runs(runs, production="coarse", refined="missing")
 
 
 def test_run_summary_reports_the_contact_point_only_for_contact():
@@ -106,15 +164,17 @@ def test_run_summary_reports_the_contact_point_only_for_contact():
 
 def test_run_table_names_the_contact_only_for_contact_and_marks_no_force():
     rows = pd.DataFrame([
-        {"run": "collision", "theta_over_pi": 0.35, "h": 1.4, "wall_force": 0.0, "beats": 40,
-         "outcome": "contact", "final_theta_over_pi": 0.341, "final_h": 0.62, "contact_part": "flagellum",
-         "contact_distance_from_tip": 0.0051},
-        {"run": "puller_parallel", "theta_over_pi": 0.5, "h": 0.25, "wall_force": 1e4, "beats": 40,
-         "outcome": "deflected", "final_theta_over_pi": 0.579, "final_h": 0.759, "contact_part": "",
-         "contact_distance_from_tip": np.nan}])
+        {"run": "collision", "theta_over_pi": 0.35, "h": 1.4, "roll_over_pi": 0.0, "start_phase": 0.0,
+         "wall_force": 0.0, "beats": 40, "outcome": "contact", "final_theta_over_pi": 0.341, "final_h": 0.62,
+         "final_roll_over_pi": 0.0, "contact_part": "flagellum", "contact_distance_from_tip": 0.0051},
+        {"run": "puller_parallel", "theta_over_pi": 0.5, "h": 0.25, "roll_over_pi": 0.1, "start_phase": 0.5,
+         "wall_force": 1e4, "beats": 40, "outcome": "deflected", "final_theta_over_pi": 0.579, "final_h": 0.759,
+         "final_roll_over_pi": 0.0123, "contact_part": "", "contact_distance_from_tip": np.nan}])
     lines = long_time_table_latex(rows).splitlines()
-    assert lines[4] == r"collision & (0.35, 1.4) & — & 40 & contact & (0.341, 0.620) & flagellum, 0.005 from tip \\"
-    assert lines[5] == r"puller\_parallel & (0.5, 0.25) & 1e4 & 40 & deflected & (0.579, 0.759) &  \\"
+    assert lines[4] == (r"collision & (0.35, 1.4, 0) & 0 & — & 40 & contact & (0.341, 0.620, 0.000) & "
+                        r"flagellum, 0.005 from tip \\")
+    assert lines[5] == (r"puller\_parallel & (0.5, 0.25, 0.1) & 0.5 & 1e4 & 40 & deflected & "
+                        r"(0.579, 0.759, 0.012) &  \\")
 
 
 def test_run_summary_finds_where_a_run_lingers_before_it_leaves():

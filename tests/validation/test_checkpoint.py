@@ -17,7 +17,7 @@ PARAMETERS = {"run": "near the wall", "g": 1e4}
 
 
 def near_wall_run(checkpoint):
-    """Eight steps of a tilted cell near the wall with the force, the step shrinking with the gap."""
+    """Eight steps of a rolled cell near the wall with the force, the step shrinking with the gap."""
     x0, orientation = planar_configuration(0.6, 0.4 * np.pi)
     return simulate(COARSE, x0=x0, orientation=orientation, duration=0.8 * PERIOD, wall_force=WallForce(1e4),
                     control=StepControl(max_step=PERIOD / 10, min_step=PERIOD / 1000), checkpoint=checkpoint)

@@ -3,9 +3,11 @@ areas and Stokes's uniform traction, and Table 1's trends, omitted cells and val
 (Walker et al. 2019, §3.2 and Table 1)."""
 
 import numpy as np
+import pandas as pd
 import pytest
 
-from leishsim.analysis.drag import (axial_translation, cumulative_axial_drag, drag_difference, drag_difference_table, half_drags, published_comparison,
+from leishsim.analysis.drag import (axial_translation, cumulative_axial_drag, drag_difference,
+                                    drag_difference_table, drag_table_latex, half_drags, published_comparison,
                                     published_table, region_integral, straight_cell)
 from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import icosphere
@@ -78,6 +80,8 @@ def test_table_trends_and_intersections():
     settings = {"h": [0.6, 1.2], "theta_over_pi": [0.2, 0.5], "body_lengths": [0.11, 1.1],
                 "body_length_theta_over_pi": 0.4}
     table = drag_difference_table(settings, morphology=COARSE)
+    assert set(table["elements"]) == {"curved"}
+    assert drag_table_latex(table).count(r"$\cdot$") == 1
     angle = table[table["part"] == "angle"].set_index(["h", "theta_over_pi"])["drag_difference"]
     assert np.isnan(angle[(0.6, 0.2)]) and np.isfinite(angle[(1.2, 0.2)])
     assert angle[(0.6, 0.5)] > angle[(1.2, 0.5)]
@@ -114,6 +118,26 @@ def test_paper_resolution_drag_difference_matches_the_original_table(h, theta_ov
     assert abs(ours - published.iloc[0]) <= 0.07 * published.iloc[0] + 0.05
 
 
+def test_flat_elements_are_the_chord_triangles_and_converge_at_second_order():
+    """The flat cell has the curved one's vertices and faces and no edge midpoints. Flat
+    elements cut the corners of the surface, an error O(h²) in the element size: the half
+    drag of a translating sphere (Stokes: 3πµaU) misses by 2.0 % at 80 elements and 0.54 %
+    at 320 (measured), where the curved elements miss by 4e-4 and 4e-5."""
+    curved, flat = (straight_cell(0.8, 0.4 * np.pi, COARSE, elements=kind) for kind in ("curved", "flat"))
+    assert flat.edge_midpoints is None and curved.edge_midpoints is not None
+    assert np.array_equal(flat.vertices, curved.vertices) and np.array_equal(flat.faces, curved.faces)
+    radius, errors = 0.4, []
+    for subdivisions in (1, 2):
+        sphere = icosphere(subdivisions, radius=radius).flattened()
+        layer = SingleLayer.assemble(sphere, wall=False)
+        density = solve_dense(layer.matrix, np.tile([1.0, 0.0, 0.0], len(layer.nodes))).reshape(-1, 3)
+        half = region_integral(sphere, density, np.zeros(3), np.array([0.0, 1.0, 0.0]))[0]
+        errors.append(abs(half / (3 * np.pi * radius) - 1))
+    assert errors[1] < 0.01 and errors[1] < 0.3 * errors[0]
+    with pytest.raises(ValueError, match="elements must be one of"):
+        straight_cell(0.8, 0.4 * np.pi, COARSE, elements="quadratic")
+
+
 def test_comparison_counts_differences_and_omissions():
     table = published_table().rename(columns={"published": "drag_difference"})
     table["drag_difference"] *= 1.05
@@ -121,7 +145,9 @@ def test_comparison_counts_differences_and_omissions():
               "drag_difference"] = np.nan
     table.loc[len(table)] = ("angle", 2.0, 0.5, 1.1, 1.0)  # a grid point the original lacks
     table.loc[(table["part"] == "body length") & (table["body_length"] == 0.11), "drag_difference"] *= 0.9 / 1.05
-    comparison = published_comparison(table).set_index("part")
+    table = pd.concat([table.assign(elements="curved"), table.assign(elements="flat", drag_difference=np.nan)])
+    assert published_comparison(table).set_index("elements").loc["flat", "cells"].tolist() == [0, 0]
+    comparison = published_comparison(table[table["elements"] == "curved"]).set_index("part")
     assert comparison.loc["angle", "cells"] == 11
     assert comparison.loc["angle", "omitted_by_both"] == 4 and comparison.loc["angle", "omitted_by_one"] == 1
     assert comparison.loc["angle", ["min_difference_percent", "max_difference_percent"]].tolist() == pytest.approx([5, 5])

@@ -19,7 +19,8 @@ import numpy as np
 import pytest
 import yaml
 
-from leishsim.analysis.long_time import planar_path
+from leishsim.analysis.long_time import configuration_path
+from leishsim.analysis.run_spec import RunSpec
 from leishsim.analysis.runs import run_swimmer, simulate_run
 
 REPO = Path(__file__).resolve().parents[2]
@@ -37,10 +38,10 @@ RUNS = {
 TOLERANCES = {"collision": (1e-2, 5e-3, 1e-2), "bulk": (1e-12, 2e-3, 1e-3)}
 
 
-def end_state(run, steps_per_beat):
-    cell = run_swimmer(SWIMMER, PAPER["beat"], run)
-    trajectory = simulate_run(cell, run, steps_per_beat=steps_per_beat)
-    end = planar_path(trajectory).iloc[-1]
+def end_state(entry, steps_per_beat):
+    run = RunSpec.from_config({**entry, "steps_per_beat": steps_per_beat})
+    trajectory = simulate_run(run_swimmer(SWIMMER, PAPER["beat"], run), run)
+    end = configuration_path(trajectory).iloc[-1]
     return trajectory["status"].iloc[-1], end["t"], np.array([end["x0_1"], end["x0_2"]]), end["theta"]
 
 

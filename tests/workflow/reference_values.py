@@ -39,7 +39,8 @@ def key_numbers(root):
     numbers = {}
     drag = read_table(results / "drag/drag_difference.parquet")[0].dropna(subset=["drag_difference"])
     for row in drag.itertuples():
-        numbers[f"drag/{row.part}/{row.h:g}/{row.theta_over_pi:g}/{row.body_length:g}"] = row.drag_difference
+        key = f"drag/{row.elements}/{row.part}/{row.h:g}/{row.theta_over_pi:g}/{row.body_length:g}"
+        numbers[key] = row.drag_difference
     for plane in PLANES:
         field = read_table(results / f"phase_planes/{plane}.parquet")[0]
         for row in field[~field["masked"]].itertuples():
@@ -53,7 +54,7 @@ def key_numbers(root):
         folder = "sweeps" if "/" in name else "trajectories"
         trajectory, provenance = read_table(results / folder / f"{name}.parquet")
         summary = run_summary(swimmer_of(provenance["parameters"]), trajectory)
-        for column in ("outcome", "final_h", "final_theta_over_pi", "final_tilt_over_pi", "duration"):
+        for column in ("outcome", "final_h", "final_theta_over_pi", "final_roll_over_pi", "duration"):
             numbers[f"long_time/{name}/{column}"] = summary[column]
     return {key: value if isinstance(value, str) else float(value) for key, value in numbers.items()}
 

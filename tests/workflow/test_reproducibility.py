@@ -68,6 +68,6 @@ def test_editing_a_solver_source_reruns_the_solver_rules(quick_run):
     assert run.returncode == 0, run.stderr[-4000:]
     jobs = job_counts(run.stdout + run.stderr)
     for rule in ("solver_validation", "drag_difference", "phase_plane_chunk", "long_time_run", "sweep_member",
-                 "free_swimming", "beat_plane_tilt_rates"):
+                 "free_swimming", "beat_plane_roll_rates"):
         assert rule in jobs, rule
     assert "synthesise_videos" not in jobs and "track_videos" not in jobs

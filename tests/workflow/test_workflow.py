@@ -32,8 +32,9 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/figures/configu
             *(f"results/figures/phase_plane_{plane}.pdf"
               for plane in ("puller", "puller_zoom", "pusher", "reduced_puller", "reduced_pusher")),
             "results/figures/long_time_trajectory.pdf", "results/figures/beat_plane_alignment.pdf",
+            "results/figures/pusher_near_wall.pdf", "results/tables/long_time_step_check.csv",
             "results/tables/long_time.csv", "results/tables/long_time.tex", "results/tables/sweep_ends.csv",
-            "results/trajectories/beat_plane_tilt_rates.parquet", "results/paper/values.tex",
+            "results/trajectories/beat_plane_roll_rates.parquet", "results/paper/values.tex",
             *(f"results/movies/{run}.webm" for run in ("collision", "deflection_passive", "puller_parallel",
                                                       "pusher_parallel")),
             *(f"results/figures/sweep_{sweep}.pdf"

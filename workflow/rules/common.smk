@@ -3,6 +3,7 @@
 import os
 from pathlib import Path
 
+from leishsim.analysis.run_spec import RunSpec, step_check_runs
 from leishsim.import_closure import import_closure
 
 REPOSITORY = Path(workflow.basedir)
@@ -84,21 +85,35 @@ def phase_plane_figures():
     return [f"results/figures/phase_plane_{plane}.pdf" for plane in PHASE_PLANES]
 
 
-# Long-time runs and sweeps (trajectories.smk, sweeps.smk): one job per run and per sweep value.
-LONG_TIME_RUNS = config["long_time"]["runs"]
+# Long-time runs and sweeps (trajectories.smk, sweeps.smk): one job per run and per sweep
+# value, each a RunSpec checked here, when the config is read.
+STEPS_PER_BEAT = config["long_time"]["steps_per_beat"]
+LONG_TIME_RUNS = {
+    name: RunSpec.from_config(entry, steps_per_beat=STEPS_PER_BEAT, name=name)
+    for name, entry in config["long_time"]["runs"].items()
+}
 RUN_PATTERN = "|".join(LONG_TIME_RUNS)
 SWEEPS = config["sweeps"]
 SWEEP_PATTERN = "|".join(SWEEPS) or "(?!)"
+SWEEP_RUNS = {
+    sweep: [
+        RunSpec.from_config(settings["run"], steps_per_beat=STEPS_PER_BEAT, name=f"sweeps.{sweep}.run").with_values(
+            **{settings["parameter"]: value}
+        )
+        for value in settings["values"]
+    ]
+    for sweep, settings in SWEEPS.items()
+}
 
 
-def sweep_run(sweep, member):
-    """The run spec of one sweep value: the sweep's run with its parameter set."""
-    settings = SWEEPS[sweep]
-    return {**settings["run"], settings["parameter"]: settings["values"][int(member)]}
+ALIGNMENT_RATES = config["long_time"]["alignment_rates"]
+# the step-convergence control: a run at the production step and the same run at a smaller one
+STEP_CHECK = config["long_time"]["step_check"]
+step_check_runs(LONG_TIME_RUNS, **STEP_CHECK)
 
 
 def sweep_members(sweep):
-    return [f"results/sweeps/{sweep}/{k:03d}.parquet" for k in range(len(SWEEPS[sweep]["values"]))]
+    return [f"results/sweeps/{sweep}/{k:03d}.parquet" for k in range(len(SWEEP_RUNS[sweep]))]
 
 
 def long_time_specs(names):
@@ -110,4 +125,5 @@ def long_time_specs(names):
 
 
 def long_time_runs(names):
+    """The trajectory files of the named runs."""
     return [f"results/trajectories/{name}.parquet" for name in long_time_specs(names)]

@@ -15,12 +15,14 @@ PAPER_TABLES = {
     "beat": ("results/tables/beat_parameters.csv", ["column"]),
     "tracking": ("results/tables/tracking_accuracy.csv", ["condition", "feature"]),
     "solver": ("results/tables/solver_validation.csv", ["case", "quantity", "elements"]),
-    "drag": ("results/tables/drag_difference.csv", ["part", "h", "theta_over_pi", "body_length"]),
-    "drag_comparison": ("results/tables/drag_difference_comparison.csv", ["part"]),
+    "drag": ("results/tables/drag_difference.csv", ["elements", "part", "h", "theta_over_pi", "body_length"]),
+    "drag_comparison": ("results/tables/drag_difference_comparison.csv", ["elements", "part"]),
     "phase_planes": ("results/tables/phase_planes.csv", ["plane"]),
     "long_time": ("results/tables/long_time.csv", ["run"]),
     "sweep_ends": ("results/tables/sweep_ends.csv", ["sweep", "end"]),
-    "tilt_rates": ("results/trajectories/beat_plane_tilt_rates.parquet", ["run", "theta_over_pi", "h"]),
+    "step_check": ("results/tables/long_time_step_check.csv", ["production"]),
+    "near_contact": ("results/tables/near_contact_convergence.csv", ["mode", "theta_over_pi", "gap", "rate"]),
+    "roll_rates": ("results/trajectories/beat_plane_roll_rates.parquet", ["run", "theta_over_pi", "h"]),
 }
 PAPER_FIGURES = [
     rules.video_frames_figure.output[0],
@@ -32,6 +34,7 @@ PAPER_FIGURES = [
     rules.beat_plane_alignment_figure.output[0],
     *phase_plane_figures(),
     rules.long_time_figure.output[0],
+    rules.pusher_near_wall_figure.output[0],
     *expand(rules.sweep_figure.output[0], sweep=SWEEPS),
 ]
 

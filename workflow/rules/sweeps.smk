@@ -14,8 +14,7 @@ rule sweep_member:
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
-        run=lambda wildcards: sweep_run(wildcards.sweep, wildcards.member),
-        steps_per_beat=config["long_time"]["steps_per_beat"],
+        run=lambda wildcards: SWEEP_RUNS[wildcards.sweep][int(wildcards.member)].as_config(),
         checkpoint="results/checkpoints/sweeps/{sweep}/{member}.parquet",
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
     threads: 1

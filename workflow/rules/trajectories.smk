@@ -58,8 +58,7 @@ rule long_time_run:
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
-        run=lambda wildcards: LONG_TIME_RUNS[wildcards.run],
-        steps_per_beat=config["long_time"]["steps_per_beat"],
+        run=lambda wildcards: LONG_TIME_RUNS[wildcards.run].as_config(),
         checkpoint="results/checkpoints/trajectories/{run}.parquet",
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
     threads: 1
@@ -115,33 +114,33 @@ rule long_time_figure:
         "../scripts/long_time_figure.py"
 
 
-rule beat_plane_tilt_rates:
+rule beat_plane_roll_rates:
     input:
-        sources=script_sources("beat_plane_tilt_rates.py"),
+        sources=script_sources("beat_plane_roll_rates.py"),
     output:
-        "results/trajectories/beat_plane_tilt_rates.parquet",
+        "results/trajectories/beat_plane_roll_rates.parquet",
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
-        runs=long_time_specs(config["long_time"]["alignment_rates"]["runs"]),
-        grid={key: config["long_time"]["alignment_rates"][key] for key in ("theta_over_pi", "h")},
+        runs={name: spec.as_config() for name, spec in long_time_specs(ALIGNMENT_RATES["runs"]).items()},
+        grid={key: ALIGNMENT_RATES[key] for key in ("theta_over_pi", "h")},
         n_phases=config["phase_planes"]["n_phases"],
         contact_gap=config["phase_planes"]["contact_gap"],
     threads: 2
     log:
-        "results/logs/trajectories/beat_plane_tilt_rates.log",
+        "results/logs/trajectories/beat_plane_roll_rates.log",
     benchmark:
-        "results/benchmarks/trajectories/beat_plane_tilt_rates.tsv"
+        "results/benchmarks/trajectories/beat_plane_roll_rates.tsv"
     conda:
         "../../envs/leishsim.yaml"
     script:
-        "../scripts/beat_plane_tilt_rates.py"
+        "../scripts/beat_plane_roll_rates.py"
 
 
 rule beat_plane_alignment_figure:
     input:
         runs=long_time_runs(config["long_time"]["alignment_figure"]),
-        rates=rules.beat_plane_tilt_rates.output[0],
+        rates=rules.beat_plane_roll_rates.output[0],
         sources=script_sources("beat_plane_alignment_figure.py"),
     output:
         report(
@@ -159,10 +158,31 @@ rule beat_plane_alignment_figure:
         "../scripts/beat_plane_alignment_figure.py"
 
 
+rule pusher_near_wall_figure:
+    input:
+        runs=long_time_runs(config["long_time"]["pusher_figure"]),
+        sources=script_sources("pusher_near_wall_figure.py"),
+    output:
+        report(
+            "results/figures/pusher_near_wall.pdf",
+            caption="../report/pusher_near_wall.rst",
+            category=RESULTS_FORCE,
+        ),
+    params:
+        names=config["long_time"]["pusher_figure"],
+    log:
+        "results/logs/trajectories/pusher_near_wall_figure.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/pusher_near_wall_figure.py"
+
+
 rule long_time_summary:
     input:
         runs=long_time_runs(LONG_TIME_RUNS),
         sweeps=[member for sweep in SWEEPS for member in sweep_members(sweep)],
+        step_check=long_time_runs(STEP_CHECK.values()),
         sources=script_sources("long_time_summary.py"),
     output:
         csv=report(
@@ -171,6 +191,11 @@ rule long_time_summary:
             category=RESULTS_FORCE,
         ),
         tex="results/tables/long_time.tex",
+        step_check=report(
+            "results/tables/long_time_step_check.csv",
+            caption="../report/long_time_step_check.rst",
+            category=RESULTS_FORCE,
+        ),
         sweep_ends=report(
             "results/tables/sweep_ends.csv",
             caption="../report/sweep_ends.rst",
@@ -178,6 +203,7 @@ rule long_time_summary:
         ),
     params:
         sweep_parameters={sweep: settings["parameter"] for sweep, settings in SWEEPS.items()},
+        step_check=STEP_CHECK,
     log:
         "results/logs/trajectories/long_time_summary.log",
     conda:

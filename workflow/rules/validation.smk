@@ -74,3 +74,58 @@ rule solver_convergence_figure:
         "../../envs/leishsim.yaml"
     script:
         "../scripts/solver_convergence_figure.py"
+
+
+# Near-contact accuracy (issue 17): the beat-averaged (ḣ, θ̇) just above the contact height
+# under refinement of the flagellum mesh and the near-wall quadrature, one job per configuration.
+NEAR_CONTACT = config["validation"]["near_contact"]
+
+
+wildcard_constraints:
+    configuration=r"\d{3}",
+
+
+rule near_contact_configuration:
+    input:
+        sources=script_sources("near_contact_configuration.py"),
+    output:
+        "results/validation/near_contact/{configuration}.parquet",
+    params:
+        swimmer=config["swimmer"],
+        beat=config["beat"],
+        configuration=lambda wildcards: NEAR_CONTACT["configurations"][int(wildcards.configuration)],
+        flagellum_meshes=NEAR_CONTACT["flagellum_meshes"],
+        refined_quadrature=NEAR_CONTACT["refined_quadrature"],
+        n_phases=NEAR_CONTACT["n_phases"],
+    threads: 1
+    log:
+        "results/logs/validation/near_contact_{configuration}.log",
+    benchmark:
+        "results/benchmarks/validation/near_contact_{configuration}.tsv"
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/near_contact_configuration.py"
+
+
+rule near_contact_table:
+    input:
+        configurations=expand(
+            rules.near_contact_configuration.output[0],
+            configuration=[f"{k:03d}" for k in range(len(NEAR_CONTACT["configurations"]))],
+        ),
+        sources=script_sources("near_contact_table.py"),
+    output:
+        report(
+            "results/tables/near_contact_convergence.csv",
+            caption="../report/near_contact_convergence.rst",
+            category=METHODS_SWIMMER,
+        ),
+    params:
+        tolerance=NEAR_CONTACT["tolerance"],
+    log:
+        "results/logs/validation/near_contact_table.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/near_contact_table.py"

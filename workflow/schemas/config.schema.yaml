@@ -122,8 +122,18 @@ properties:
       exceeds that on the bulk-facing half (workflow/leishsim/README.md).
     type: object
     additionalProperties: false
-    required: [h, theta_over_pi, body_lengths, body_length_theta_over_pi]
+    required: [h, theta_over_pi, body_lengths, body_length_theta_over_pi, elements]
     properties:
+      elements:
+        description: >
+          Element geometries the table is computed with: curved (6-node, the exact surface; the
+          LaTeX table) and flat (the chord triangles, most likely the study's), each compared
+          with the study's values in results/tables/drag_difference_comparison.csv.
+        type: array
+        items: {enum: [curved, flat]}
+        minItems: 1
+        uniqueItems: true
+        default: [curved, flat]
       h:
         description: Heights h of the flagellar base above the wall, the table's rows.
         type: array
@@ -224,8 +234,8 @@ properties:
       points in results/tables/long_time.csv.
     type: object
     additionalProperties: false
-    required: [steps_per_beat, checkpoint_beats, runs, trajectory_figure, alignment_figure, alignment_rates, movies,
-               movie_fps]
+    required: [steps_per_beat, checkpoint_beats, runs, trajectory_figure, alignment_figure, alignment_rates,
+               pusher_figure, step_check, movies, movie_fps]
     properties:
       steps_per_beat:
         description: Largest Heun step as a fraction of the beat period (the step shrinks near the wall).
@@ -252,20 +262,39 @@ properties:
         items: {type: string}
         minItems: 1
       alignment_figure:
-        description: Runs whose beat-plane tilt is drawn in results/figures/beat_plane_alignment.pdf.
+        description: >
+          Runs whose roll ψ̄(t) and angle θ̄(t) are drawn in results/figures/beat_plane_alignment.pdf,
+          one panel per start (θ/π, h).
         type: array
         items: {type: string}
         minItems: 1
+      pusher_figure:
+        description: Runs whose h̄(t) and θ̄(t) are drawn in results/figures/pusher_near_wall.pdf.
+        type: array
+        items: {type: string}
+        minItems: 1
+      step_check:
+        description: >
+          The step-convergence control (results/tables/long_time_step_check.csv): a run at the
+          production step and the same run with more steps per beat, compared by their running
+          one-period means.
+        type: object
+        additionalProperties: false
+        required: [production, refined]
+        properties:
+          production: {type: string, description: The run at the production step.}
+          refined: {type: string, description: The same run with a larger steps_per_beat.}
       alignment_rates:
         description: >
-          Grid of frozen configurations (θ/π × h) at which the beat-averaged tilt rate of each
-          listed run's body is computed, at that run's tilt (results/trajectories/beat_plane_tilt_rates.parquet).
+          Grid of frozen configurations (θ/π × h) at which the beat-averaged rates ḣ, θ̇ and ψ̇ of
+          each listed run's body are computed, at that run's start roll
+          (results/trajectories/beat_plane_roll_rates.parquet).
         type: object
         additionalProperties: false
         required: [runs, theta_over_pi, h]
         properties:
           runs:
-            description: Runs whose body and start tilt are used (bodies differ between them).
+            description: Runs whose body and start roll are used (bodies differ between them).
             type: array
             items: {type: string}
             minItems: 1
@@ -380,7 +409,7 @@ properties:
       (results/tables/solver_validation.csv, results/figures/solver_convergence.png).
     type: object
     additionalProperties: false
-    required: [body_subdivisions, convergence_subdivisions, tube_resolutions]
+    required: [body_subdivisions, convergence_subdivisions, tube_resolutions, near_contact]
     properties:
       body_subdivisions:
         description: Icosphere subdivisions of the spheres and spheroids of the table (2 gives the study's 320 elements).
@@ -407,6 +436,52 @@ properties:
           minItems: 3
           maxItems: 3
         default: [[6, 25, 1], [12, 49, 3], [24, 97, 7]]
+      near_contact:
+        description: >
+          Near-contact accuracy (results/tables/near_contact_convergence.csv): the beat-averaged
+          (ḣ, θ̇) of frozen configurations just above the contact height, on a sequence of
+          flagellum meshes and with a refined near-wall quadrature (leishsim.analysis.near_contact).
+        type: object
+        additionalProperties: false
+        required: [configurations, flagellum_meshes, refined_quadrature, n_phases, tolerance]
+        properties:
+          configurations:
+            description: Frozen configurations, each its own job; gap is the height above the production swimmer's contact height.
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [mode, theta_over_pi, gap]
+              properties:
+                mode: {enum: [puller, pusher]}
+                theta_over_pi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+                gap: {type: number, exclusiveMinimum: 0}
+          flagellum_meshes:
+            description: >
+              Flagellum meshes [points_per_band, bands, cap_rings], the production mesh first, refined
+              in points per band; at least three, for the observed order and Richardson's error estimate.
+            type: array
+            minItems: 3
+            items:
+              type: array
+              items: {type: integer, minimum: 1}
+              minItems: 3
+              maxItems: 3
+          refined_quadrature:
+            description: Quadrature settings (changes to leishsim.stokes.assembly.DEFAULT_QUADRATURE) of the extra level on the production mesh.
+            type: object
+            minProperties: 1
+          n_phases:
+            description: Phases of the beat average (even); the meshes are compared at equal phases.
+            type: integer
+            minimum: 2
+            default: 8
+          tolerance:
+            description: Largest estimated relative error of the finest mesh, and effect of the quadrature, for a configuration to count as converged.
+            type: number
+            exclusiveMinimum: 0
+            default: 0.01
   figures:
     description: Rendering of figures.
     type: object
@@ -446,16 +521,27 @@ $defs:
       stop: {type: number, description: Last value (≥ start).}
       points: {type: integer, minimum: 2, description: Number of evenly spaced values.}
   run:
+    description: >
+      One long-time run (leishsim.analysis.run_spec.RunSpec, which also checks it and holds
+      the defaults of the optional keys).
     type: object
     additionalProperties: false
     required: [mode, theta_over_pi, h, beats, wall_force]
     properties:
       mode: {enum: [puller, pusher], description: Direction of the beat's wave.}
-      theta_over_pi: {type: number, description: Initial angle θ/π of the cell axis (phase-plane convention).}
+      theta_over_pi: {type: number, description: Initial angle θ/π of the cell axis from the direction into the wall.}
       h: {type: number, exclusiveMinimum: 0, description: Initial height of the flagellar base.}
-      tilt_over_pi: {type: number, default: 0.0, description: Initial turn of the beat plane about the cell axis, /π.}
+      roll_over_pi:
+        type: number
+        description: Initial roll ψ/π of the beat plane about the cell axis (0, the default, contains the wall normal).
+      start_phase:
+        type: number
+        minimum: 0
+        exclusiveMaximum: 1
+        description: Fraction of the beat cycle at the start (default 0; 0.5 starts half a beat on).
       beats: {type: number, exclusiveMinimum: 0, description: Duration in beat periods.}
       wall_force: {type: number, minimum: 0, description: Strength g of the repulsive wall force (0 for none; the run then stops at contact).}
+      steps_per_beat: {type: integer, minimum: 2, description: This run's largest step as a fraction of the period (default long_time.steps_per_beat).}
       body_length: {type: number, exclusiveMinimum: 0, description: Body length at the swimmer's aspect ratio (default the swimmer's).}
       aspect_ratio: {type: number, exclusiveMinimum: 0, description: Body length / diameter at its length.}
       body_volume_factor: {type: number, exclusiveMinimum: 0, description: Body volume relative to the swimmer's, aspect ratio kept.}

@@ -1,18 +1,28 @@
-"""Draw the beat-plane tilt against time for runs started with a tilted beat plane, and the
-beat-averaged tilt rate of their bodies near the wall."""
+"""Draw the roll ψ̄(t) and angle θ̄(t) of runs started with a rolled beat plane, and the
+beat-averaged roll rate of their bodies near the wall."""
 
-from leishsim.analysis.long_time import planar_path
+from leishsim.analysis.long_time import configuration_path, running_period_mean
+from leishsim.analysis.run_spec import RunSpec
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.plots.long_time import plot_alignment
 from leishsim.runtime import snakemake_job
 
+
+def body_and_force(cell, run):
+    force = f"g = {run.wall_force:g}" if run.wall_force > 0 else "no force"
+    return f"body length {cell.morphology.body_length:.3g}, {force}"
+
+
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     series, labels = [], {}
     for name, path in zip(snakemake.params.names, snakemake.input.runs):
         trajectory, provenance = read_table(path)
-        labels[name] = f"{name} (body length {swimmer_of(provenance['parameters']).morphology.body_length:.3g})"
-        series.append((labels[name], planar_path(trajectory)))
+        run, cell = RunSpec.from_config(provenance["parameters"]["run"]), swimmer_of(provenance["parameters"])
+        labels[name] = body_and_force(cell, run)
+        configuration = configuration_path(trajectory)
+        series.append((f"({run.theta_over_pi:g}π, {run.h:g})", labels[name], run.roll_over_pi, configuration,
+                       running_period_mean(configuration, cell.period)))
     rates = read_table(snakemake.input.rates)[0]
     rates = rates.assign(label=rates["run"].map(labels))
     plot_alignment(series, rates).savefig(snakemake.output[0], metadata={"Creator": None, "Producer": None,

@@ -1,6 +1,6 @@
-"""Draw Fig. 8: the cell at the start and the end of long runs, with the beat-averaged path."""
+"""Draw Fig. 8: the cell at the start and the end of long runs, with the running-mean path."""
 
-from leishsim.analysis.long_time import beat_averaged_path, planar_path, run_summary, start_and_end_meshes
+from leishsim.analysis.long_time import configuration_path, run_summary, running_period_mean, start_and_end_meshes
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.plots.long_time import plot_long_time
@@ -14,6 +14,6 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
         outcome = run_summary(cell, trajectory)["outcome"]
         title = f"{name} ({cell.beat.mode}, g = {provenance['parameters']['run']['wall_force']:g}): {outcome}"
         runs.append((title, start_and_end_meshes(cell, trajectory),
-                     beat_averaged_path(planar_path(trajectory), cell.period)))
+                     running_period_mean(configuration_path(trajectory), cell.period)))
     plot_long_time(runs).savefig(snakemake.output[0], metadata={"Creator": None, "Producer": None,
                                                                 "CreationDate": None})

@@ -1,25 +1,34 @@
-"""Tabulate every long-time run and sweep value (outcome, end state, contact point), and the
-smallest and largest value of each sweep."""
+"""Tabulate every long-time run and sweep value (outcome, end state, contact point), the
+smallest and largest value of each sweep, and the step-convergence control."""
 
 from pathlib import Path
 
 import pandas as pd
 
-from leishsim.analysis.long_time import long_time_table_latex, run_summary, sweep_ends
+from leishsim.analysis.long_time import long_time_table_latex, run_summary, running_mean_difference, sweep_ends
+from leishsim.analysis.run_spec import RunSpec
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
 from leishsim.runtime import snakemake_job
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
-    rows = []
+    rows, trajectories = [], {}
     for path in [*snakemake.input.runs, *snakemake.input.sweeps]:
         trajectory, provenance = read_table(path)
         parameters = provenance["parameters"]
         name = Path(path).stem if "sweeps" not in Path(path).parts else f"{Path(path).parent.name}/{Path(path).stem}"
-        rows.append({"run": name, **parameters["run"], **run_summary(swimmer_of(parameters), trajectory)})
+        cell = swimmer_of(parameters)
+        trajectories[name] = trajectory, cell
+        spec = RunSpec.from_config(parameters["run"]).as_config()
+        rows.append({"run": name, **spec, **run_summary(cell, trajectory)})
     table = pd.DataFrame(rows)
     print(table.to_string())
     table.to_csv(snakemake.output.csv, index=False, float_format="%.6g")
     Path(snakemake.output.tex).write_text(long_time_table_latex(table))
     sweep_ends(table, snakemake.params.sweep_parameters).to_csv(snakemake.output.sweep_ends, index=False,
                                                                 float_format="%.6g")
+    names = snakemake.params.step_check
+    (production, cell), (refined, _) = trajectories[names["production"]], trajectories[names["refined"]]
+    check = {**names, **running_mean_difference(production, refined, cell.period)}
+    print(check)
+    pd.DataFrame([check]).to_csv(snakemake.output.step_check, index=False, float_format="%.6g")

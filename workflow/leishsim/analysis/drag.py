@@ -123,11 +123,19 @@ def region_integral(mesh, density, points, normals):
                             np.ascontiguousarray(normals), bary, weights, _TESTS, CUT_DEPTH)
 
 
-def straight_cell(h, theta, morphology):
-    """Body and straight flagellum of ``morphology`` in the configuration (h, θ), lab frame."""
+#: element geometries of the table: "curved" (6-node, the exact surface between the
+#: vertices) and "flat" (the chord triangles, as in the study's BEM code, most likely)
+ELEMENTS = ("curved", "flat")
+
+
+def straight_cell(h, theta, morphology, *, elements="curved"):
+    """Body and straight flagellum of ``morphology`` in the configuration (h, θ), lab frame,
+    with curved or flat ``elements`` (:data:`ELEMENTS`)."""
+    if elements not in ELEMENTS:
+        raise ValueError(f"elements must be one of {ELEMENTS}, got {elements!r}")
     x0, orientation = planar_configuration(h, theta)
     cell = merge(morphology.body_mesh(), morphology.flagellum_mesh())
-    return cell.transformed(orientation, x0)
+    return (cell if elements == "curved" else cell.flattened()).transformed(orientation, x0)
 
 
 class AxialTranslation(NamedTuple):
@@ -140,26 +148,27 @@ class AxialTranslation(NamedTuple):
     away: np.ndarray  # m, the cutting plane's unit normal pointing away from the wall
 
 
-def axial_translation(h, theta, *, morphology=None, quadrature=None):
-    """Solve the straight cell of ``morphology`` at (h, θ) translated along x1 without
-    rotation; lengths in units of 10 µm. Raises ValueError if θ is 0 or π (the cutting
-    plane then contains the wall normal and neither half faces the wall)."""
+def axial_translation(h, theta, *, morphology=None, elements="curved", quadrature=None):
+    """Solve the straight cell of ``morphology`` (with ``elements`` of :data:`ELEMENTS`) at
+    (h, θ) translated along x1 without rotation; lengths in units of 10 µm. Raises
+    ValueError if θ is 0 or π (the cutting plane then contains the wall normal and neither
+    half faces the wall)."""
     morphology = Morphology() if morphology is None else morphology
     x0, orientation = planar_configuration(h, theta)
     axis, lateral = orientation[:, 0], orientation[:, 1]
     if abs(lateral[0]) < 1e-12:
         raise ValueError(f"θ = {theta:g}: the cutting plane contains the wall normal, so no half faces the wall")
-    mesh = straight_cell(h, theta, morphology)
+    mesh = straight_cell(h, theta, morphology, elements=elements)
     layer = SingleLayer.assemble(mesh, wall=True, quadrature=quadrature)
     density = solve_dense(layer.matrix, np.tile(axis, len(layer.nodes))).reshape(-1, 3)
     return AxialTranslation(mesh, density, x0, axis, lateral if lateral[0] > 0 else -lateral)
 
 
-def half_drags(h, theta, *, morphology=None, quadrature=None):
+def half_drags(h, theta, *, morphology=None, elements="curved", quadrature=None):
     """Axial drags (D_wall, D_bulk) of the two halves of the translating straight cell
     (:func:`axial_translation`). Raises ValueError if the cell reaches the wall or if θ
     is 0 or π."""
-    translation = axial_translation(h, theta, morphology=morphology, quadrature=quadrature)
+    translation = axial_translation(h, theta, morphology=morphology, elements=elements, quadrature=quadrature)
     return tuple(region_integral(translation.mesh, translation.density, translation.base, sign * translation.away)
                  @ translation.axis for sign in (1.0, -1.0))
 
@@ -183,52 +192,52 @@ def cumulative_axial_drag(translation, stations=41):
     return pd.DataFrame({"s": s, **drags})
 
 
-def drag_difference(h, theta, *, body_length=1.1, morphology=None, quadrature=None):
+def drag_difference(h, theta, *, body_length=1.1, morphology=None, elements="curved", quadrature=None):
     """100 (D_wall − D_bulk) / D_bulk, percent, at separation h and angle θ (radians).
 
     ``body_length`` scales the body at fixed aspect ratio; ``morphology`` gives the other
-    dimensions and the mesh resolution (default: the paper's cell). See the module
-    docstring for the definition; raises ValueError for a configuration through the wall.
+    dimensions and the mesh resolution (default: the paper's cell); ``elements``: curved
+    or flat (:data:`ELEMENTS`). See the module docstring for the definition; raises
+    ValueError for a configuration through the wall.
     """
     morphology = Morphology() if morphology is None else morphology
     scaled = morphology.with_body_scaled(body_length / morphology.body_length)
-    wall_side, bulk_side = half_drags(h, theta, morphology=scaled, quadrature=quadrature)
+    wall_side, bulk_side = half_drags(h, theta, morphology=scaled, elements=elements, quadrature=quadrature)
     return 100.0 * (wall_side - bulk_side) / bulk_side
 
 
-TABLE_COLUMNS = ("part", "h", "theta_over_pi", "body_length", "min_gap", "drag_difference", "status")
+TABLE_COLUMNS = ("elements", "part", "h", "theta_over_pi", "body_length", "min_gap", "drag_difference", "status")
 #: ``status`` of a grid cell: computed, or left out because the straight cell crosses the wall.
 COMPUTED, INSIDE_THE_WALL = "computed", "inside the wall"
 
 
-def drag_difference_table(settings, *, morphology=None, quadrature=None):
+def drag_difference_table(settings, *, morphology=None, elements="curved", quadrature=None):
     """Table 1: the drag difference over the grid of the ``drag_difference`` config section.
 
     ``settings``: dict with ``h``, ``theta_over_pi``, ``body_lengths`` and
     ``body_length_theta_over_pi``. Part "angle" varies θ at the morphology's body length,
     part "body length" varies the body at θ = ``body_length_theta_over_pi`` π. A
     configuration whose straight cell reaches the wall (``min_gap`` ≤ 0) has a NaN drag
-    difference and ``status`` "inside the wall", and is logged as a warning. Returns a
-    DataFrame with :data:`TABLE_COLUMNS`.
+    difference and ``status`` "inside the wall", and is logged as a warning. ``elements``:
+    curved or flat (:data:`ELEMENTS`). Returns a DataFrame with :data:`TABLE_COLUMNS`.
     """
     morphology = Morphology() if morphology is None else morphology
     cases = [("angle", h, t, morphology.body_length) for h in settings["h"] for t in settings["theta_over_pi"]]
     cases += [("body length", h, settings["body_length_theta_over_pi"], length)
               for h in settings["h"] for length in settings["body_lengths"]]
-    progress = Progress("drag-difference table", len(cases), unit="cells")
+    progress = Progress(f"drag-difference table, {elements} elements", len(cases), unit="cells")
     rows = []
     for part, h, theta_over_pi, length in cases:
         scaled = morphology.with_body_scaled(length / morphology.body_length)
-        mesh = straight_cell(h, np.pi * theta_over_pi, scaled)
-        gap = minimum_gap(mesh)
+        gap = minimum_gap(straight_cell(h, np.pi * theta_over_pi, scaled, elements=elements))
         value, status = np.nan, INSIDE_THE_WALL
         if gap > 0:
             value, status = drag_difference(h, np.pi * theta_over_pi, body_length=length, morphology=morphology,
-                                            quadrature=quadrature), COMPUTED
+                                            elements=elements, quadrature=quadrature), COMPUTED
         else:
             log.warning("drag_difference: at h = %g, θ = %gπ, body length %g the straight cell reaches %.3g "
                         "into the wall; the cell is marked '%s'", h, theta_over_pi, length, -gap, INSIDE_THE_WALL)
-        rows.append((part, float(h), float(theta_over_pi), float(length), float(gap), value, status))
+        rows.append((elements, part, float(h), float(theta_over_pi), float(length), float(gap), value, status))
         progress.update(len(rows))
     progress.finish(len(rows))
     return pd.DataFrame(rows, columns=list(TABLE_COLUMNS))
@@ -243,8 +252,8 @@ PUBLISHED_TABLE_1 = {
     1.0: (None, 5.1, 5.1, 5.7, 0.9, 1.5, 3.0, 5.1),
     1.2: (3.5, 3.9, 3.9, 4.1, 0.6, 1.1, 2.3, 3.9),
 }
-_KEYS = list(TABLE_COLUMNS[:4])
-COMPARISON_COLUMNS = ("part", "cells", "min_difference_percent", "max_difference_percent",
+_KEYS = ["part", "h", "theta_over_pi", "body_length"]
+COMPARISON_COLUMNS = ("elements", "part", "cells", "min_difference_percent", "max_difference_percent",
                       "max_abs_difference_percent", "omitted_by_both", "omitted_by_one")
 
 
@@ -271,25 +280,26 @@ def with_published(table, how="left"):
 
 
 def published_comparison(table):
-    """Our Table 1 against the original's, one row per part, over the grid points both
-    have (:data:`COMPARISON_COLUMNS`): ``cells`` with two values, the range
+    """Our Table 1 against the original's, one row per element geometry and part, over the
+    grid points both have (:data:`COMPARISON_COLUMNS`): ``cells`` with two values, the range
     ``min/max_difference_percent`` of their difference and its largest magnitude
     ``max_abs_difference_percent``; ``omitted_by_both`` and ``omitted_by_one``, the cells
     where both or only one of the two find that the straight cell meets the wall."""
     rows = []
-    for part, group in with_published(table, how="inner").groupby("part", sort=False):
+    for (elements, part), group in with_published(table, how="inner").groupby(["elements", "part"], sort=False):
         ours, theirs = group["drag_difference"].isna(), group["published"].isna()
         difference = group["difference_from_published_percent"].dropna()
-        rows.append({"part": part, "cells": len(difference),
+        rows.append({"elements": elements, "part": part, "cells": len(difference),
                      "min_difference_percent": difference.min(), "max_difference_percent": difference.max(),
                      "max_abs_difference_percent": difference.abs().max(),
                      "omitted_by_both": int((ours & theirs).sum()), "omitted_by_one": int((ours ^ theirs).sum())})
     return pd.DataFrame(rows, columns=list(COMPARISON_COLUMNS))
 
 
-def drag_table_latex(table):
-    """Table 1 as a LaTeX tabular: rows h; columns θ/π, then body length; "·" where the cell
-    reaches the wall. Values in percent to one decimal."""
+def drag_table_latex(table, elements="curved"):
+    """Table 1 at one element geometry as a LaTeX tabular: rows h; columns θ/π, then body
+    length; "·" where the cell reaches the wall. Values in percent to one decimal."""
+    table = table[table["elements"] == elements]
     angles = table[table["part"] == "angle"].pivot(index="h", columns="theta_over_pi", values="drag_difference")
     lengths = table[table["part"] == "body length"].pivot(index="h", columns="body_length",
                                                           values="drag_difference")

@@ -1,14 +1,17 @@
-"""Long-time trajectories near the wall: phase-plane coordinates, beat averages, outcomes, contact.
+"""Long-time trajectories near the wall: configuration along a run, period means, outcomes, contact.
 
 Walker et al. (2019), §3.2, §3.5, Fig. 8 and Appendix C. A trajectory table of
-:func:`leishsim.dynamics.simulate` is read in the coordinates of the phase plane
-(:mod:`leishsim.swimmer.frames`): the height h of the flagellar base, the angle θ of
-the cell axis projected on the lab x̂1x̂2 plane, and the tilt of the beat plane away
-from the wall normal.
+:func:`leishsim.dynamics.simulate` is read as the configuration of
+:mod:`leishsim.swimmer.frames` (:func:`configuration_path`): the height h of the flagellar
+base, the angle θ of the cell axis from the direction into the wall and the roll ψ of
+the beat plane about the axis, reported separately.
 
-Outcome of a run (:func:`classify`), from its beat-averaged height h̄(t) and angle θ̄(t)
-(running means over one beat period) and their mean rates of change r and ω over the
-last ``SETTLE_BEATS`` beats:
+Along a run the beat is smoothed by a running mean over one period
+(:func:`running_period_mean`, written h̄(t), θ̄(t), ψ̄(t)); this is not the beat average
+of a frozen configuration (:mod:`leishsim.analysis.phase_plane`), whose state does not move.
+
+Outcome of a run (:func:`classify`), from h̄(t) and θ̄(t) and their mean rates of change
+r and ω over the last ``SETTLE_BEATS`` beats:
 
 - "contact": the run stopped because the swimmer reached the wall (status "contact");
 - "deflected": r > ``STABLE_RATE`` and h̄ ended more than ``DEFLECTION_RISE`` above its
@@ -26,7 +29,7 @@ import pandas as pd
 
 from leishsim.dynamics.integrate import trajectory_state
 from leishsim.dynamics.velocity import lab_mesh
-from leishsim.swimmer.frames import beat_plane_tilt, planar_angle
+from leishsim.swimmer.frames import axis_angle, roll_angle
 
 SETTLE_BEATS = 3
 DEFLECTION_RISE = 0.05
@@ -40,15 +43,16 @@ def _orientations(trajectory):
     return np.stack([trajectory[[f"q_{i}{j}" for j in (1, 2, 3)]].to_numpy() for i in (1, 2, 3)], axis=1)
 
 
-def planar_path(trajectory):
-    """Columns t, x0_1, x0_2, h, theta (radians), tilt (radians) of a trajectory table."""
+def configuration_path(trajectory):
+    """Columns t, x0_1, x0_2, h, theta, roll (radians) of a trajectory table; the roll is
+    unwrapped along the run, so that a beat plane turning through ±π stays continuous."""
     orientations = _orientations(trajectory)
     return pd.DataFrame({"t": trajectory["t"].to_numpy(), "x0_1": trajectory["x0_1"].to_numpy(),
                          "x0_2": trajectory["x0_2"].to_numpy(), "h": trajectory["x0_1"].to_numpy(),
-                         "theta": planar_angle(orientations), "tilt": beat_plane_tilt(orientations)})
+                         "theta": axis_angle(orientations), "roll": np.unwrap(roll_angle(orientations))})
 
 
-def beat_averaged_path(path, period, samples_per_period=64):
+def running_period_mean(path, period, samples_per_period=64):
     """Running means over one beat period of every column of ``path`` (column t first).
 
     The path is resampled linearly on a uniform grid of ``samples_per_period`` points
@@ -74,7 +78,7 @@ def classify(trajectory, period):
     """Outcome of a run, one of :data:`OUTCOMES` (rule in the module docstring)."""
     if trajectory["status"].iloc[-1] == "contact":
         return "contact"
-    averaged = beat_averaged_path(planar_path(trajectory), period)
+    averaged = running_period_mean(configuration_path(trajectory), period)
     if len(averaged) < 2:
         return "undetermined"
     h, theta, t = (averaged[column].to_numpy() for column in ("h", "theta", "t"))
@@ -114,19 +118,22 @@ def contact_point(swimmer, row):
 def run_summary(cell, trajectory):
     """Outcome, end state and (for contact) the contact point of one run, as a dict.
 
-    End state: h, θ/π and tilt/π beat-averaged over the last period where the run is
-    longer than one, else the last row's; the initial tilt is the first row's; the lowest
-    beat-averaged height and its time show whether a run lingers near the wall before it leaves.
+    Times count from the run's start. End state: h̄, θ̄/π and ψ̄/π over the last period
+    where the run is longer than one, else the last row's; the initial θ and ψ are the
+    first row's; the lowest h̄ and its time show whether a run lingers near the wall
+    before it leaves.
     """
-    path = planar_path(trajectory)
-    averaged = beat_averaged_path(path, cell.period)
+    path = configuration_path(trajectory)
+    start = path.iloc[0]
+    averaged = running_period_mean(path, cell.period)
     smooth = averaged if len(averaged) else path
     end, lowest = smooth.iloc[-1], smooth.loc[smooth["h"].idxmin()]
-    summary = {"outcome": classify(trajectory, cell.period), "duration": float(path["t"].iloc[-1]),
-               "initial_tilt_over_pi": float(path["tilt"].iloc[0] / np.pi),
-               "lowest_h": float(lowest["h"]), "lowest_h_time": float(lowest["t"]),
+    summary = {"outcome": classify(trajectory, cell.period), "duration": float(path["t"].iloc[-1] - start["t"]),
+               "initial_theta_over_pi": float(start["theta"] / np.pi),
+               "initial_roll_over_pi": float(start["roll"] / np.pi),
+               "lowest_h": float(lowest["h"]), "lowest_h_time": float(lowest["t"] - start["t"]),
                "final_h": float(end["h"]), "final_theta_over_pi": float(end["theta"] / np.pi),
-               "final_tilt_over_pi": float(end["tilt"] / np.pi), "min_gap": float(trajectory["min_gap"].min())}
+               "final_roll_over_pi": float(end["roll"] / np.pi), "min_gap": float(trajectory["min_gap"].min())}
     point = {"part": "", "gap": np.nan, "arclength": np.nan, "distance_from_tip": np.nan}
     if summary["outcome"] == "contact":
         point = contact_point(cell, trajectory.iloc[-1])
@@ -147,8 +154,8 @@ def start_and_end_meshes(cell, trajectory):
 
 def long_time_table_latex(table):
     """The runs of :func:`run_summary` rows (with their run specs) as a LaTeX tabular: start
-    (θ/π, h), wall-force strength g ("—": none), beats, outcome, beat-averaged end (θ/π, h)
-    and, for contact, the part touched and its distance from the flagellar tip."""
+    (θ/π, h, ψ/π) and beat phase, wall-force strength g ("—": none), beats, outcome, the end
+    (θ̄/π, h̄, ψ̄/π) and, for contact, the part touched and its distance from the flagellar tip."""
 
     def contact(row):
         if row["outcome"] != "contact":
@@ -157,17 +164,40 @@ def long_time_table_latex(table):
             return f"flagellum, {row['contact_distance_from_tip']:.3f} from tip"
         return str(row["contact_part"])
 
-    lines = [r"\begin{tabular}{lllllll}", r"\hline",
-             r"run & start $(\theta/\pi, h)$ & $g$ & beats & outcome & end $(\theta/\pi, h)$ & first contact \\",
+    lines = [r"\begin{tabular}{llllllll}", r"\hline",
+             r"run & start $(\theta/\pi, h, \psi/\pi)$ & phase & $g$ & beats & outcome & "
+             r"end $(\bar\theta/\pi, \bar h, \bar\psi/\pi)$ & first contact \\",
              r"\hline"]
     for row in table.to_dict("records"):
         force = f"{row['wall_force']:.0e}".replace("e+0", "e") if row["wall_force"] > 0 else "—"
         name = str(row["run"]).replace("_", r"\_")
-        lines.append(f"{name} & ({row['theta_over_pi']:.3g}, {row['h']:.3g}) & {force} & {row['beats']:g} & "
-                     f"{row['outcome']} & ({row['final_theta_over_pi']:.3f}, {row['final_h']:.3f}) & "
+        lines.append(f"{name} & ({row['theta_over_pi']:.3g}, {row['h']:.3g}, {row['roll_over_pi']:.3g}) & "
+                     f"{row['start_phase']:.3g} & {force} & {row['beats']:g} & {row['outcome']} & "
+                     f"({row['final_theta_over_pi']:.3f}, {row['final_h']:.3f}, {row['final_roll_over_pi']:.3f}) & "
                      f"{contact(row)} \\\\")
     lines += [r"\hline", r"\end{tabular}"]
     return "\n".join(lines) + "\n"
+
+
+def running_mean_difference(trajectory, reference, period):
+    """How far the running period means of ``trajectory`` stray from those of ``reference``
+    (the same run at a smaller step, say): a dict of the largest |Δh̄|, |Δθ̄|/π and |Δψ̄|/π
+    over their common span, the same at its end (``final_…``) and the span in beats.
+
+    The means are compared at the reference's sample times, the run's interpolated linearly.
+    """
+    ours = running_period_mean(configuration_path(trajectory), period)
+    theirs = running_period_mean(configuration_path(reference), period)
+    if len(ours) < 2 or len(theirs) < 2:
+        raise ValueError("both runs need more than one period to compare their running means")
+    t = theirs["t"].to_numpy()
+    common = t[(t >= ours["t"].iloc[0]) & (t <= ours["t"].iloc[-1])]
+    result = {"beats": float((common[-1] - common[0]) / period)}
+    for column, scale, key in (("h", 1.0, "h"), ("theta", np.pi, "theta_over_pi"), ("roll", np.pi, "roll_over_pi")):
+        difference = np.abs(np.interp(common, ours["t"], ours[column]) - np.interp(common, t, theirs[column])) / scale
+        result[f"max_difference_{key}"] = float(difference.max())
+        result[f"final_difference_{key}"] = float(difference[-1])
+    return result
 
 
 SWEEP_END_COLUMNS = ("sweep", "end", "parameter", "value", "outcome", "duration", "final_theta_over_pi",
@@ -180,7 +210,7 @@ def sweep_ends(table, parameters):
     ``table``: :func:`run_summary` rows with their run specs, sweep members named
     "sweep/000", … and carrying the swept parameter as a column; ``parameters``: {sweep:
     swept parameter}. One row per sweep and end ("smallest", "largest") with
-    :data:`SWEEP_END_COLUMNS`: the member's outcome, duration and beat-averaged end state,
+    :data:`SWEEP_END_COLUMNS`: the member's outcome, duration and end state (running means),
     its turn θ_end/π − θ_start/π and its rise h_end − h_start.
     """
     rows = []

@@ -25,9 +25,10 @@ import pandas as pd
 from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
 from leishsim.progress import Progress
 from leishsim.swimmer import VirtualPromastigote
-from leishsim.swimmer.frames import planar_configuration, tilted_orientation
+from leishsim.swimmer.frames import planar_configuration, rolled_orientation
 
-COLUMNS = ("h", "theta", "min_gap", "masked", "hdot", "thetadot", "hdot_error", "thetadot_error")
+#: columns of :func:`phase_plane_chunk`
+COLUMNS = ("h", "theta", "roll", "min_gap", "masked", "hdot", "thetadot", "hdot_error", "thetadot_error")
 
 
 def phase_times(swimmer, n_phases):
@@ -37,16 +38,32 @@ def phase_times(swimmer, n_phases):
     return np.arange(n_phases) * (swimmer.period / n_phases)
 
 
-def contact_height(swimmer, theta, *, n_phases, tilt=0.0):
+def contact_height(swimmer, theta, *, n_phases, roll=0.0):
     """Smallest h at which none of n equally spaced phases reaches the wall.
 
     The gap of the frozen configuration is h + min over phases and surface points of
     x̂1·(Q y_cell), so the boundary of the masked region is this h for every θ (and
-    beat-plane ``tilt``, radians, of :func:`~leishsim.swimmer.frames.tilted_orientation`).
+    roll ψ, radians, of :func:`~leishsim.swimmer.frames.rolled_orientation`).
     """
-    orientation = tilted_orientation(theta, tilt)
+    orientation = rolled_orientation(theta, roll)
     lowest = min(minimum_gap(lab_mesh(swimmer, t, np.zeros(3), orientation)) for t in phase_times(swimmer, n_phases))
     return -lowest
+
+
+def planar_rates(orientation, velocity, angular_velocity):
+    """(ḣ, θ̇) = (U₁, −Ω₃) of a planar configuration (lab frame; ``orientation`` unused)."""
+    return velocity[0], -angular_velocity[2]
+
+
+def phase_samples(swimmer, x0, orientation, rates, *, n_phases, quadrature=None):
+    """``rates(orientation, U, Ω)`` of the frozen configuration (x0, Q) at the n phase times:
+    array (n, k) for k rates. Raises ValueError if any phase reaches the wall."""
+    samples = []
+    for t in phase_times(swimmer, n_phases):
+        velocity, angular_velocity = instantaneous_velocity(swimmer, t, x0=x0, orientation=orientation,
+                                                            quadrature=quadrature)
+        samples.append(rates(orientation, velocity, angular_velocity))
+    return np.array(samples, dtype=float)
 
 
 def phase_velocities(swimmer, h, theta, *, n_phases, quadrature=None):
@@ -55,12 +72,7 @@ def phase_velocities(swimmer, h, theta, *, n_phases, quadrature=None):
     Raises ValueError if any phase of the frozen configuration reaches the wall.
     """
     x0, orientation = planar_configuration(h, theta)
-    samples = np.empty((n_phases, 2))
-    for k, t in enumerate(phase_times(swimmer, n_phases)):
-        velocity, angular_velocity = instantaneous_velocity(swimmer, t, x0=x0, orientation=orientation,
-                                                            quadrature=quadrature)
-        samples[k] = velocity[0], -angular_velocity[2]
-    return samples
+    return phase_samples(swimmer, x0, orientation, planar_rates, n_phases=n_phases, quadrature=quadrature)
 
 
 def beat_averaged_velocity(swimmer, h, theta, *, n_phases=16, quadrature=None):
@@ -78,28 +90,45 @@ def averaging_error(samples):
     return np.abs(samples.mean(axis=0) - samples[::2].mean(axis=0))
 
 
-def phase_plane_chunk(swimmer, h_values, theta, *, n_phases, contact_gap, quadrature=None):
-    """F, G and their averaging errors at (h, θ) for every h in ``h_values``, one θ.
+def beat_averaged_column(swimmer, h_values, theta, *, rates, names, n_phases, contact_gap, roll=0.0,
+                         quadrature=None):
+    """Beat averages of ``rates`` and their averaging errors at (h, θ, ψ) for every h in
+    ``h_values``: the one loop behind the phase planes and the roll-rate map.
 
-    A configuration whose gap to the wall falls below ``contact_gap`` at any of 4n
-    equally spaced phases (h below :func:`contact_height`) is masked (``masked`` True,
-    velocities NaN) and not solved. Returns a DataFrame with :data:`COLUMNS`, one row per h.
+    ``rates(orientation, U, Ω)`` returns len(``names``) rates of a frozen configuration
+    (:func:`phase_samples`). A configuration whose gap to the wall falls below
+    ``contact_gap`` at any of 4n equally spaced phases (h below :func:`contact_height`) is
+    masked (``masked`` True, rates NaN) and not solved. DataFrame, one row per h: h,
+    theta, roll (radians), min_gap, masked, each name, and each name + "_error".
     """
-    edge = contact_height(swimmer, theta, n_phases=4 * n_phases)
+    edge = contact_height(swimmer, theta, n_phases=4 * n_phases, roll=roll)
+    orientation = rolled_orientation(theta, roll)
     h_values = np.asarray(h_values, dtype=float)
-    progress = Progress(f"phase-plane column θ = {theta / np.pi:.4g}π", len(h_values), unit="heights")
+    progress = Progress(f"frozen configurations at θ = {theta / np.pi:.4g}π, ψ = {roll / np.pi:.4g}π",
+                        len(h_values), unit="heights")
     rows = []
     for h in h_values:
-        row = {"h": h, "theta": float(theta), "min_gap": h - edge, "masked": bool(h - edge < contact_gap),
-               "hdot": np.nan, "thetadot": np.nan, "hdot_error": np.nan, "thetadot_error": np.nan}
+        row = {"h": h, "theta": float(theta), "roll": float(roll), "min_gap": h - edge,
+               "masked": bool(h - edge < contact_gap)}
+        averages = errors = np.full(len(names), np.nan)
         if not row["masked"]:
-            samples = phase_velocities(swimmer, h, theta, n_phases=n_phases, quadrature=quadrature)
-            row["hdot"], row["thetadot"] = samples.mean(axis=0)
-            row["hdot_error"], row["thetadot_error"] = averaging_error(samples)
+            samples = phase_samples(swimmer, np.array([h, 0.0, 0.0]), orientation, rates, n_phases=n_phases,
+                                    quadrature=quadrature)
+            averages, errors = samples.mean(axis=0), averaging_error(samples)
+        row.update(zip(names, averages.tolist()))
+        row.update(zip((f"{name}_error" for name in names), errors.tolist()))
         rows.append(row)
         progress.update(len(rows), h=float(h), masked=row["masked"])
     progress.finish(len(rows))
-    return pd.DataFrame(rows, columns=list(COLUMNS))
+    return pd.DataFrame(rows)
+
+
+def phase_plane_chunk(swimmer, h_values, theta, *, n_phases, contact_gap, quadrature=None):
+    """F, G and their averaging errors at (h, θ) for every h in ``h_values``, one θ
+    (:func:`beat_averaged_column` of the planar rates): a DataFrame with :data:`COLUMNS`."""
+    column = beat_averaged_column(swimmer, h_values, theta, rates=planar_rates, names=("hdot", "thetadot"),
+                                  n_phases=n_phases, contact_gap=contact_gap, quadrature=quadrature)
+    return column[list(COLUMNS)]
 
 
 def grid_values(grid):

@@ -38,6 +38,7 @@ import pandas as pd
 from leishsim.dynamics.rotations import nearest_rotation, rotation_from_vector
 from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
 from leishsim.progress import Progress
+from leishsim.swimmer.frames import axis_angle, roll_angle
 
 log = logging.getLogger(__name__)
 
@@ -110,7 +111,8 @@ def _row(swimmer, t, x0, orientation, gap, step, status):
     for i in range(3):
         for j in range(3):
             row[f"q_{i + 1}{j + 1}"] = orientation[i, j]
-    row.update(min_gap=gap, step=step, beat_phase=swimmer.beat_phase(t), status=status)
+    row.update(theta=float(axis_angle(orientation)), roll=float(roll_angle(orientation)), min_gap=gap, step=step,
+               beat_phase=swimmer.beat_phase(t), status=status)
     return row
 
 
@@ -118,7 +120,8 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
              quadrature=None, checkpoint=None):
     """Integrate the swimmer from (x0, orientation) at t0 for ``duration``: a trajectory table.
 
-    Columns: t, x0_1..x0_3, q_11..q_33 (the rotation Q row by row), min_gap (lowest
+    Columns: t, x0_1..x0_3, q_11..q_33 (the rotation Q row by row), theta and roll (the
+    axis angle θ and the roll ψ of :mod:`leishsim.swimmer.frames`, radians), min_gap (lowest
     x̂1 of the surface; +inf without a wall), step (the Δt that led to the row), beat_phase
     (fraction of the cycle) and status ("running", and on the last row "completed" or
     "contact"). The run ends on the clock's tick nearest t0 + duration (within

@@ -186,6 +186,11 @@ class TriangleMesh:
         v0, v1, v2 = np.moveaxis(self._corners, 1, 0)
         return float(np.einsum("ij,ij->", v0, np.cross(v1, v2)) / 6.0)
 
+    def flattened(self):
+        """The same triangulation with flat elements: the edge midpoints dropped, so every
+        element is the chord triangle of its vertices (as in BEM codes with flat elements)."""
+        return TriangleMesh(self.vertices, self.faces)
+
     # ---- rigid motions -----------------------------------------------------------
 
     def _mapped(self, point_map):

@@ -1,0 +1,129 @@
+"""Near-contact accuracy: the beat-averaged (ḣ, θ̇) at gaps below 0.01, under refinement.
+
+The phase planes and the roll-rate map are evaluated down to gaps of a few thousandths,
+where the flagellum (radius 0.015, elements about 0.016 around by 0.05 along at the
+study's mesh) is closer to the wall than its own element size, and the wall image of
+each element is nearly singular. Whether the production discretisation resolves that
+gap flow is a question for refinement: at a few frozen configurations just above the
+contact height (:func:`~leishsim.analysis.phase_plane.contact_height`) the beat average
+F, G of :mod:`leishsim.analysis.phase_plane` is recomputed
+
+- on a sequence of flagellum meshes [points per band, bands, cap rings], the production
+  mesh first, with the production quadrature, and
+- on the production mesh with a refined near-field quadrature (the subdivision that the
+  wall image shares; settings that change :data:`~leishsim.stokes.assembly.DEFAULT_QUADRATURE`).
+
+The height of a configuration is fixed by the production swimmer, so every level solves
+the same (h, θ); the curved elements follow the exact tube, so the gap changes little
+between meshes, and each row records its own.
+
+Convergence (:func:`convergence_summary`), per configuration and rate v, with N the
+points per band of the meshes (the element size ∝ 1/N, bands ∝ N): from the last three
+meshes the observed order p solves
+
+    (v₁ − v₂)/(v₂ − v₃) = (N₁^−p − N₂^−p)/(N₂^−p − N₃^−p),
+
+and the error of the finest mesh is estimated by Richardson extrapolation,
+e₃ = |v₃ − v₂| / ((N₃/N₂)^p − 1), relative to |v₃|; the production mesh's error is
+|v₁ − v_∞| / |v_∞| with v_∞ = v₃ ± e₃ the extrapolated value.
+"""
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import brentq
+
+from leishsim.analysis.phase_plane import averaging_error, contact_height, phase_samples, planar_rates
+from leishsim.swimmer import Beat, Morphology, VirtualPromastigote
+from leishsim.swimmer.frames import planar_configuration
+
+ROW_COLUMNS = ("mode", "theta_over_pi", "gap", "h", "level", "points_per_band", "bands", "cap_rings",
+               "refined_quadrature", "min_gap", "hdot", "thetadot", "hdot_error", "thetadot_error")
+#: the orders an observed order is searched in
+LOWEST_ORDER, HIGHEST_ORDER = 0.05, 20.0
+SUMMARY_COLUMNS = ("mode", "theta_over_pi", "gap", "h", "rate", "production", "finest", "extrapolated",
+                   "observed_order", "finest_error", "production_error", "quadrature_effect", "converged")
+
+
+def mesh_swimmer(morphology, beat, mode, flagellum):
+    """``morphology`` (Morphology) with the flagellum mesh [points_per_band, bands, cap_rings],
+    beating as ``beat`` (dict) in ``mode``."""
+    points, bands, rings = flagellum
+    refined = Morphology(**{**morphology.as_dict(), "flagellum_points_per_band": points, "flagellum_bands": bands,
+                            "flagellum_cap_rings": rings})
+    return VirtualPromastigote(refined, Beat(**{**beat, "mode": mode}))
+
+
+def near_contact_rows(morphology, beat, configuration, flagellum_meshes, refined_quadrature, *, n_phases):
+    """F, G and their averaging errors at one near-contact configuration on every level.
+
+    ``configuration``: dict with mode, theta_over_pi and gap (above the production
+    swimmer's contact height over 4n phases); ``flagellum_meshes``: the meshes, the
+    production one first; ``refined_quadrature``: quadrature settings of the extra level on
+    the production mesh. DataFrame with :data:`ROW_COLUMNS`, one row per level.
+    """
+    theta = np.pi * configuration["theta_over_pi"]
+    levels = [(mesh, None) for mesh in flagellum_meshes] + [(flagellum_meshes[0], dict(refined_quadrature))]
+    production = mesh_swimmer(morphology, beat, configuration["mode"], flagellum_meshes[0])
+    h = contact_height(production, theta, n_phases=4 * n_phases) + configuration["gap"]
+    x0, orientation = planar_configuration(h, theta)
+    rows = []
+    for mesh, quadrature in levels:
+        swimmer = mesh_swimmer(morphology, beat, configuration["mode"], mesh)
+        samples = phase_samples(swimmer, x0, orientation, planar_rates, n_phases=n_phases, quadrature=quadrature)
+        (hdot, thetadot), (hdot_error, thetadot_error) = samples.mean(axis=0), averaging_error(samples)
+        name = "×".join(str(n) for n in mesh) + (", refined quadrature" if quadrature else "")
+        rows.append((configuration["mode"], configuration["theta_over_pi"], configuration["gap"], h, name, *mesh,
+                     quadrature is not None, h - contact_height(swimmer, theta, n_phases=4 * n_phases), hdot,
+                     thetadot, hdot_error, thetadot_error))
+    return pd.DataFrame(rows, columns=list(ROW_COLUMNS))
+
+
+def observed_order(values, resolutions):
+    """The order p of an error C N^−p through three values on resolutions N (increasing).
+
+    Raises ValueError when the differences do not shrink monotonically (no asymptotic order).
+    """
+    (v1, v2, v3), (n1, n2, n3) = values, np.asarray(resolutions, dtype=float)
+    ratio = (v1 - v2) / (v2 - v3)
+
+    def mismatch(p):
+        return (n1**-p - n2**-p) / (n2**-p - n3**-p) - ratio
+
+    if not mismatch(LOWEST_ORDER) < 0.0 < mismatch(HIGHEST_ORDER):
+        raise ValueError(f"the differences of {v1}, {v2}, {v3} do not shrink like an order in "
+                         f"[{LOWEST_ORDER}, {HIGHEST_ORDER}]: no asymptotic convergence to extrapolate")
+    return float(brentq(mismatch, LOWEST_ORDER, HIGHEST_ORDER))
+
+
+def convergence_summary(rows, tolerance):
+    """One row per configuration and rate (hdot, thetadot), :data:`SUMMARY_COLUMNS`.
+
+    ``rows``: :func:`near_contact_rows` of one or more configurations, with at least three
+    meshes. production, finest: the values on the first and last mesh; observed_order,
+    finest_error (relative), extrapolated: Richardson's (module docstring);
+    production_error: |production − extrapolated| / |extrapolated|; quadrature_effect:
+    |refined quadrature − production| / |production|; converged: finest_error and
+    quadrature_effect both within ``tolerance``. Where the three values show no order
+    (:func:`observed_order` refuses them) the estimates are NaN and the row is not converged.
+    """
+    summary = []
+    for (mode, theta_over_pi, gap), group in rows.groupby(["mode", "theta_over_pi", "gap"], sort=False):
+        meshes = group[~group["refined_quadrature"]]
+        quadrature = group[group["refined_quadrature"]].iloc[0]
+        if len(meshes) < 3:
+            raise ValueError("the convergence summary needs at least three flagellum meshes")
+        for rate in ("hdot", "thetadot"):
+            values, resolutions = meshes[rate].to_numpy()[-3:], meshes["points_per_band"].to_numpy()[-3:]
+            try:
+                order = observed_order(values, resolutions)
+            except ValueError:  # not yet asymptotic: no estimate, and not converged
+                order = np.nan
+            step = abs(values[2] - values[1]) / ((resolutions[2] / resolutions[1]) ** order - 1.0)
+            extrapolated = values[2] + np.sign(values[2] - values[1]) * step
+            production = meshes[rate].iloc[0]
+            effect = abs(quadrature[rate] - production) / abs(production)
+            finest_error = step / abs(values[2])
+            summary.append((mode, theta_over_pi, gap, group["h"].iloc[0], rate, production, values[2], extrapolated,
+                            order, finest_error, abs(production - extrapolated) / abs(extrapolated), effect,
+                            bool(finest_error <= tolerance and effect <= tolerance)))
+    return pd.DataFrame(summary, columns=list(SUMMARY_COLUMNS))

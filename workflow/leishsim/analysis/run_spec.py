@@ -1,0 +1,119 @@
+"""The run spec of a long-time simulation or sweep value: what to simulate, checked once.
+
+A run spec (:class:`RunSpec`; config ``long_time: runs:`` and ``sweeps: <sweep>: run:``,
+schema ``$defs/run``) names the beat ``mode``, the start (θ/π, h, roll ψ/π) in the
+configuration of :mod:`leishsim.swimmer.frames`, the beat phase at the start, the duration
+in ``beats``, the strength ``wall_force`` of the repulsive force (0: none), the largest
+step as a fraction of the period, and optional body changes. The workflow builds it when
+it reads the config (so a bad run fails before any job starts) and passes the complete
+dict of :meth:`RunSpec.as_config` to the job and into the provenance of its trajectory,
+so that no reader applies a default of its own. This module imports nothing heavy: the
+Snakefile loads it. Simulating a spec: :mod:`leishsim.analysis.runs`.
+"""
+
+import math
+from dataclasses import MISSING, asdict, dataclass, fields
+
+#: the optional body changes of a run, applied in this order (:func:`run_swimmer`)
+BODY_CHANGES = ("body_length", "aspect_ratio", "body_volume_factor")
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One long-time run near the wall.
+
+    mode : "puller" or "pusher"
+    theta_over_pi, h : the start, θ/π of the cell axis from the direction into the wall and
+        the height of the flagellar base (10 µm)
+    beats : duration in beat periods
+    wall_force : strength g of the repulsive force (0: none, and the run stops at contact)
+    steps_per_beat : the largest Heun step is T/steps_per_beat (it shrinks near the wall)
+    roll_over_pi : the start's roll ψ/π of the beat plane about the cell axis (0: the beat
+        plane contains the wall normal)
+    start_phase : fraction of the beat cycle at the start, in [0, 1); 0.5 starts the
+        stroke half a period on
+    body_length, aspect_ratio, body_volume_factor : body changes (None: the swimmer's body)
+    """
+
+    mode: str
+    theta_over_pi: float
+    h: float
+    beats: float
+    wall_force: float
+    steps_per_beat: int
+    roll_over_pi: float = 0.0
+    start_phase: float = 0.0
+    body_length: float | None = None
+    aspect_ratio: float | None = None
+    body_volume_factor: float | None = None
+
+    def __post_init__(self):
+        problems = []
+        if self.mode not in ("puller", "pusher"):
+            problems.append(f"mode must be 'puller' or 'pusher', got {self.mode!r}")
+        for name in ("theta_over_pi", "roll_over_pi"):
+            if not math.isfinite(getattr(self, name)):
+                problems.append(f"{name} must be finite, got {getattr(self, name)!r}")
+        for name in ("h", "beats", *BODY_CHANGES):
+            value = getattr(self, name)
+            if value is not None and not value > 0:
+                problems.append(f"{name} must be positive, got {value!r}")
+        if not self.wall_force >= 0:
+            problems.append(f"wall_force must be ≥ 0, got {self.wall_force!r}")
+        if not (isinstance(self.steps_per_beat, int) and self.steps_per_beat >= 2):
+            problems.append(f"steps_per_beat must be an integer ≥ 2, got {self.steps_per_beat!r}")
+        if not 0.0 <= self.start_phase < 1.0:
+            problems.append(f"start_phase must be in [0, 1), got {self.start_phase!r}")
+        if problems:
+            raise ValueError("; ".join(problems))
+
+    @classmethod
+    def from_config(cls, entry, *, steps_per_beat=None, name="run"):
+        """From a config entry (dict); ``steps_per_beat`` is long_time.steps_per_beat, used where
+        the entry has none. A key the spec lacks, or a missing one, is a ValueError naming it."""
+        known = {field.name for field in fields(cls)}
+        unknown = sorted(set(entry) - known)
+        if unknown:
+            raise ValueError(f"run {name!r}: unknown keys {unknown}; a run takes {sorted(known)}")
+        values = dict(entry)
+        if "steps_per_beat" not in values and steps_per_beat is not None:
+            values["steps_per_beat"] = steps_per_beat
+        required = [field.name for field in fields(cls) if field.default is MISSING]
+        missing = [key for key in required if key not in values]
+        if missing:
+            raise ValueError(f"run {name!r}: missing keys {missing}")
+        try:
+            return cls(**values)
+        except ValueError as error:
+            raise ValueError(f"run {name!r}: {error}") from None
+
+    def as_config(self):
+        """Every key, the unset body changes left out: :meth:`from_config` of it is this spec."""
+        return {key: value for key, value in asdict(self).items() if value is not None}
+
+    def with_values(self, **changes):
+        """The same spec with some keys changed (a sweep's parameter), checked again."""
+        return RunSpec.from_config({**self.as_config(), **changes})
+
+    @property
+    def theta(self):
+        return math.pi * self.theta_over_pi
+
+    @property
+    def roll(self):
+        return math.pi * self.roll_over_pi
+
+
+def step_check_runs(runs, *, production, refined):
+    """The specs (production, refined) of a step-convergence check, from {name: RunSpec}: the
+    two must be the same run but for ``steps_per_beat`` and ``beats`` (they are compared over
+    the shorter), the refined one with more steps per beat."""
+    missing = [name for name in (production, refined) if name not in runs]
+    if missing:
+        raise ValueError(f"the step check names runs that long_time.runs lacks: {missing}")
+    coarse, fine = runs[production], runs[refined]
+    if coarse.with_values(steps_per_beat=fine.steps_per_beat, beats=fine.beats) != fine or (
+            fine.steps_per_beat <= coarse.steps_per_beat):
+        raise ValueError(f"the step check's runs {production!r} and {refined!r} must differ in steps_per_beat "
+                         f"and beats alone, {refined!r} with more steps per beat")
+    return coarse, fine

@@ -1,0 +1,20 @@
+"""Draw h̄(t) and θ̄(t) of the pusher runs near the wall (running period means)."""
+
+from leishsim.analysis.long_time import configuration_path, run_summary, running_period_mean
+from leishsim.analysis.run_spec import RunSpec
+from leishsim.analysis.runs import swimmer_of
+from leishsim.io import read_table
+from leishsim.plots.long_time import plot_running_means
+from leishsim.runtime import snakemake_job
+
+with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
+    members = []
+    for name, path in zip(snakemake.params.names, snakemake.input.runs):
+        trajectory, provenance = read_table(path)
+        run, cell = RunSpec.from_config(provenance["parameters"]["run"]), swimmer_of(provenance["parameters"])
+        force = f"g = {run.wall_force:g}" if run.wall_force > 0 else "no force"
+        label = f"{name} ({force}, T/{run.steps_per_beat}): {run_summary(cell, trajectory)['outcome']}"
+        configuration = configuration_path(trajectory)
+        members.append((label, configuration, running_period_mean(configuration, cell.period)))
+    plot_running_means(members, ("h", "theta"), title="pusher near the wall").savefig(
+        snakemake.output[0], metadata={"Creator": None, "Producer": None, "CreationDate": None})
