@@ -63,7 +63,7 @@ def main(beats=2.0):
     numba.set_num_threads(1)  # as in a long_time_run job
     for name, entry in RUNS.items():
         cell = run_swimmer(swimmer, beat, RunSpec.from_config({**entry, "beats": 1.0}, steps_per_beat=STEPS_PER_BEAT))
-        velocity._phase_state.cache_clear()  # the first beat builds every phase state
+        velocity.release_phase_states()  # the first beat builds every phase state
         for label, beats_run in (("first beat", 1.0), (f"next {beats:g} beats", beats)):
             counted.calls = 0
             start = time.perf_counter()

@@ -97,7 +97,8 @@ rule near_contact_configuration:
         flagellum_meshes=NEAR_CONTACT["flagellum_meshes"],
         refined_quadrature=NEAR_CONTACT["refined_quadrature"],
         n_phases=NEAR_CONTACT["n_phases"],
-    threads: 1
+    # two threads, so that one runs at a time: the finest mesh holds about 8 GB
+    threads: 2
     log:
         "results/logs/validation/near_contact_{configuration}.log",
     benchmark:

@@ -33,6 +33,7 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from leishsim.analysis.phase_plane import averaging_error, contact_height, phase_samples, planar_rates
+from leishsim.dynamics.velocity import release_phase_states
 from leishsim.swimmer import Beat, Morphology, VirtualPromastigote
 from leishsim.swimmer.frames import planar_configuration
 
@@ -70,6 +71,7 @@ def near_contact_rows(morphology, beat, configuration, flagellum_meshes, refined
     for mesh, quadrature in levels:
         swimmer = mesh_swimmer(morphology, beat, configuration["mode"], mesh)
         samples = phase_samples(swimmer, x0, orientation, planar_rates, n_phases=n_phases, quadrature=quadrature)
+        release_phase_states()  # each is met once: up to 1 GB apiece on the finest mesh
         (hdot, thetadot), (hdot_error, thetadot_error) = samples.mean(axis=0), averaging_error(samples)
         name = "×".join(str(n) for n in mesh) + (", refined quadrature" if quadrature else "")
         rows.append((configuration["mode"], configuration["theta_over_pi"], configuration["gap"], h, name, *mesh,

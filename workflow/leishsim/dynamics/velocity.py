@@ -52,6 +52,13 @@ def phase_state(swimmer, t, quadrature=None):
     return _phase_state(swimmer, float(t), None if quadrature is None else tuple(sorted(quadrature.items())))
 
 
+def release_phase_states():
+    """Forget every kept :class:`PhaseState`: a caller that will not meet these phases again
+    (a refinement study moving to a finer mesh) frees their memory, and a benchmark
+    times the first beat afresh."""
+    _phase_state.cache_clear()
+
+
 @lru_cache(maxsize=PHASE_STATES_KEPT)
 def _phase_state(swimmer, t, quadrature_key):
     mesh = swimmer.mesh(t)
