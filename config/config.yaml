@@ -212,6 +212,7 @@ validation:
       - {mode: puller, theta_over_pi: 0.35, gap: 0.005}
       - {mode: pusher, theta_over_pi: 0.5, gap: 0.003}
       - {mode: puller, theta_over_pi: 0.35, gap: 0.5}
+      - {mode: pusher, theta_over_pi: 0.48, gap: 0.1}  # where the pusher runs pass closest
     flagellum_meshes: [[6, 25, 1], [12, 49, 2], [18, 73, 3], [24, 97, 4]]
     refined_quadrature: {near_factor: 2.0, max_depth: 9, far_factor: 8.0, joint_factor: 16.0}
     n_phases: 8

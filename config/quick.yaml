@@ -132,8 +132,12 @@ validation:
     - [6, 25, 1]
     - [12, 49, 3]
   near_contact:
-    configurations:
+    configurations:  # those of config.yaml, which the manuscript reads
       - {mode: puller, theta_over_pi: 0.5, gap: 0.005}
+      - {mode: puller, theta_over_pi: 0.35, gap: 0.005}
+      - {mode: pusher, theta_over_pi: 0.5, gap: 0.003}
+      - {mode: puller, theta_over_pi: 0.35, gap: 0.5}
+      - {mode: pusher, theta_over_pi: 0.48, gap: 0.1}
     flagellum_meshes: [[6, 11, 1], [8, 15, 1], [10, 19, 1]]
     refined_quadrature: {near_factor: 2.0, max_depth: 9}
     n_phases: 2
