@@ -104,8 +104,11 @@ def test_drag_table_marks_cells_through_the_wall(quick_run):
     assert log.count("the cell is marked 'inside the wall'") == through.sum()
     assert (table.loc[~through, "drag_difference"] > 0).all()
     assert r"$\cdot$" in (quick_run / "results/tables/drag_difference.tex").read_text()
-    assert table["published"].notna().sum() == 28  # the quick grid is the original's
-    comparison = pd.read_csv(quick_run / "results/tables/drag_difference_comparison.csv").set_index("part")
+    assert set(table["elements"]) == {"curved", "flat"}
+    for _, elements in table.groupby("elements"):
+        assert elements["published"].notna().sum() == 28  # the quick grid is the original's
+    comparison = pd.read_csv(quick_run / "results/tables/drag_difference_comparison.csv")
+    assert len(comparison) == 4  # two element geometries, two parts
     assert (comparison[["cells", "omitted_by_both", "omitted_by_one"]].sum(axis=1) == 16).all()
 
 
@@ -113,7 +116,7 @@ def test_long_time_table_lists_every_run_with_an_outcome(quick_run):
     from leishsim.analysis.long_time import OUTCOMES
 
     table = pd.read_csv(quick_run / "results/tables/long_time.csv")
-    assert len(table) == 11 + 8  # the quick config's runs and sweep values
+    assert len(table) == 27 + 8  # the quick config's runs and sweep values
     assert table["outcome"].isin(OUTCOMES).all()
     collision = table.set_index("run").loc["collision"]
     assert collision["outcome"] == "contact" and collision["contact_part"] == "flagellum"
