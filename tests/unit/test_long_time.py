@@ -121,6 +121,7 @@ def test_run_spec_fills_its_defaults_once_and_round_trips():
     assert RunSpec.from_config(run.as_config()) == run and "body_length" not in run.as_config()
     assert spec(steps_per_beat=40).steps_per_beat == 40  # the run's own step wins
     assert run.with_values(wall_force=3e3).wall_force == 3e3 and run.theta == pytest.approx(0.35 * np.pi)
+    assert (run.wall_force_label, run.with_values(wall_force=1e4).wall_force_label) == ("no force", "g = 10000")
 
 
 @pytest.mark.parametrize("changes, message", [

@@ -9,17 +9,12 @@ from leishsim.plots.long_time import plot_alignment
 from leishsim.runtime import snakemake_job
 
 
-def body_and_force(cell, run):
-    force = f"g = {run.wall_force:g}" if run.wall_force > 0 else "no force"
-    return f"body length {cell.morphology.body_length:.3g}, {force}"
-
-
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     series, labels = [], {}
     for name, path in zip(snakemake.params.names, snakemake.input.runs):
         trajectory, provenance = read_table(path)
         run, cell = RunSpec.from_config(provenance["parameters"]["run"]), swimmer_of(provenance["parameters"])
-        labels[name] = body_and_force(cell, run)
+        labels[name] = f"body length {cell.morphology.body_length:.3g}, {run.wall_force_label}"
         configuration = configuration_path(trajectory)
         series.append((f"({run.theta_over_pi:g}π, {run.h:g})", labels[name], run.roll_over_pi, configuration,
                        running_period_mean(configuration, cell.period)))

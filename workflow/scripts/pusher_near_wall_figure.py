@@ -12,8 +12,7 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     for name, path in zip(snakemake.params.names, snakemake.input.runs):
         trajectory, provenance = read_table(path)
         run, cell = RunSpec.from_config(provenance["parameters"]["run"]), swimmer_of(provenance["parameters"])
-        force = f"g = {run.wall_force:g}" if run.wall_force > 0 else "no force"
-        label = f"{name} ({force}, T/{run.steps_per_beat}): {run_summary(cell, trajectory)['outcome']}"
+        label = f"{name} ({run.wall_force_label}, T/{run.steps_per_beat}): {run_summary(cell, trajectory)['outcome']}"
         configuration = configuration_path(trajectory)
         members.append((label, configuration, running_period_mean(configuration, cell.period)))
     plot_running_means(members, ("h", "theta"), title="pusher near the wall").savefig(

@@ -103,6 +103,11 @@ class RunSpec:
     def roll(self):
         return math.pi * self.roll_over_pi
 
+    @property
+    def wall_force_label(self):
+        """"g = …" of the repulsive force, or "no force", for legends and titles."""
+        return f"g = {self.wall_force:g}" if self.wall_force > 0 else "no force"
+
 
 def step_check_runs(runs, *, production, refined):
     """The specs (production, refined) of a step-convergence check, from {name: RunSpec}: the
