@@ -99,11 +99,13 @@ long_time:
     pusher_arriving_half_step: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 20, wall_force: 10000.0,
                                 steps_per_beat: 40}
     # beat-plane alignment (§3.2): tip first and parallel, roll 0.1π and 0.25π, default body and
-    # 1/100 of its volume, with and without the force
+    # 1/100 of its volume, with and without the force; one of them at half the step
     alignment_tip_roll10_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                          beats: 60, wall_force: 10000.0}
     alignment_tip_roll10_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                            beats: 60, wall_force: 0.0}
+    alignment_tip_roll10_default_force_half_step: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                                   beats: 60, wall_force: 10000.0, steps_per_beat: 40}
     alignment_tip_roll10_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                          body_volume_factor: 0.01, beats: 60, wall_force: 10000.0}
     alignment_tip_roll10_reduced_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
@@ -135,7 +137,9 @@ long_time:
   trajectory_figure: [puller_parallel, deflection_tip_first, pusher_parallel]
   pusher_figure: [pusher_no_force, pusher_arriving, pusher_arriving_half_beat, pusher_arriving_half_step,
                   pusher_parallel]
-  step_check: {production: pusher_arriving, refined: pusher_arriving_half_step}
+  step_check:
+    - {production: pusher_arriving, refined: pusher_arriving_half_step}
+    - {production: alignment_tip_roll10_default_force, refined: alignment_tip_roll10_default_force_half_step}
   alignment_figure: [
     alignment_tip_roll10_default_force,
     alignment_tip_roll10_default_passive,
@@ -211,9 +215,10 @@ validation:
       - {mode: puller, theta_over_pi: 0.5, gap: 0.005}
       - {mode: puller, theta_over_pi: 0.35, gap: 0.005}
       - {mode: pusher, theta_over_pi: 0.5, gap: 0.003}
+      - {mode: puller, theta_over_pi: 0.35, roll_over_pi: 0.1, gap: 0.005}  # where the rolled runs touch
       - {mode: puller, theta_over_pi: 0.35, gap: 0.5}
       - {mode: pusher, theta_over_pi: 0.48, gap: 0.1}  # where the pusher runs pass closest
-    flagellum_meshes: [[6, 25, 1], [12, 49, 2], [18, 73, 3], [24, 97, 4]]
+    flagellum_meshes: [[6, 25, 1], [12, 49, 2], [18, 73, 3], [24, 97, 4], [30, 121, 5]]
     refined_quadrature: {near_factor: 2.0, max_depth: 9, far_factor: 8.0, joint_factor: 16.0}
     n_phases: 8
     tolerance: 0.01

@@ -72,7 +72,9 @@ long_time:
     pusher_arriving_half_step: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 1.5, wall_force: 10000.0,
                                 steps_per_beat: 12}
     alignment_tip_roll10_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
-                                         beats: 0.25, wall_force: 10000.0}
+                                         beats: 1.5, wall_force: 10000.0}
+    alignment_tip_roll10_default_force_half_step: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                                   beats: 1.5, wall_force: 10000.0, steps_per_beat: 12}
     alignment_tip_roll10_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                            beats: 0.25, wall_force: 0.0}
     alignment_tip_roll10_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
@@ -136,6 +138,7 @@ validation:
       - {mode: puller, theta_over_pi: 0.5, gap: 0.005}
       - {mode: puller, theta_over_pi: 0.35, gap: 0.005}
       - {mode: pusher, theta_over_pi: 0.5, gap: 0.003}
+      - {mode: puller, theta_over_pi: 0.35, roll_over_pi: 0.1, gap: 0.005}  # where the rolled runs touch
       - {mode: puller, theta_over_pi: 0.35, gap: 0.5}
       - {mode: pusher, theta_over_pi: 0.48, gap: 0.1}
     flagellum_meshes: [[6, 11, 1], [8, 15, 1], [10, 19, 1]]

@@ -107,9 +107,10 @@ SWEEP_RUNS = {
 
 
 ALIGNMENT_RATES = config["long_time"]["alignment_rates"]
-# the step-convergence control: a run at the production step and the same run at a smaller one
-STEP_CHECK = config["long_time"]["step_check"]
-step_check_runs(LONG_TIME_RUNS, **STEP_CHECK)
+# the step-convergence controls: each a run at the production step and the same run at a smaller one
+STEP_CHECKS = config["long_time"]["step_check"]
+for check in STEP_CHECKS:
+    step_check_runs(LONG_TIME_RUNS, **check)
 
 
 def sweep_members(sweep):

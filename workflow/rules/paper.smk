@@ -21,7 +21,7 @@ PAPER_TABLES = {
     "long_time": ("results/tables/long_time.csv", ["run"]),
     "sweep_ends": ("results/tables/sweep_ends.csv", ["sweep", "end"]),
     "step_check": ("results/tables/long_time_step_check.csv", ["production"]),
-    "near_contact": ("results/tables/near_contact_convergence.csv", ["mode", "theta_over_pi", "gap", "rate"]),
+    "near_contact": ("results/tables/near_contact_convergence.csv", ["mode", "theta_over_pi", "roll_over_pi", "gap", "rate"]),
     "roll_rates": ("results/trajectories/beat_plane_roll_rates.parquet", ["run", "theta_over_pi", "h"]),
 }
 PAPER_FIGURES = [

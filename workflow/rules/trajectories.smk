@@ -182,7 +182,7 @@ rule long_time_summary:
     input:
         runs=long_time_runs(LONG_TIME_RUNS),
         sweeps=[member for sweep in SWEEPS for member in sweep_members(sweep)],
-        step_check=long_time_runs(STEP_CHECK.values()),
+        step_check=long_time_runs([name for check in STEP_CHECKS for name in check.values()]),
         sources=script_sources("long_time_summary.py"),
     output:
         csv=report(
@@ -203,7 +203,7 @@ rule long_time_summary:
         ),
     params:
         sweep_parameters={sweep: settings["parameter"] for sweep, settings in SWEEPS.items()},
-        step_check=STEP_CHECK,
+        step_checks=STEP_CHECKS,
     log:
         "results/logs/trajectories/long_time_summary.log",
     conda:

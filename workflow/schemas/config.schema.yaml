@@ -275,15 +275,18 @@ properties:
         minItems: 1
       step_check:
         description: >
-          The step-convergence control (results/tables/long_time_step_check.csv): a run at the
-          production step and the same run with more steps per beat, compared by their running
-          one-period means.
-        type: object
-        additionalProperties: false
-        required: [production, refined]
-        properties:
-          production: {type: string, description: The run at the production step.}
-          refined: {type: string, description: The same run with a larger steps_per_beat.}
+          The step-convergence controls (results/tables/long_time_step_check.csv, one row each):
+          a run at the production step and the same run with more steps per beat, compared by
+          their running one-period means.
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [production, refined]
+          properties:
+            production: {type: string, description: The run at the production step.}
+            refined: {type: string, description: The same run with a larger steps_per_beat.}
       alignment_rates:
         description: >
           Grid of frozen configurations (θ/π × h) at which the beat-averaged rates ḣ, θ̇ and ψ̇ of
@@ -439,7 +442,7 @@ properties:
       near_contact:
         description: >
           Near-contact accuracy (results/tables/near_contact_convergence.csv): the beat-averaged
-          (ḣ, θ̇) of frozen configurations just above the contact height, on a sequence of
+          (ḣ, θ̇, ψ̇) of frozen configurations just above the contact height, on a sequence of
           flagellum meshes and with a refined near-wall quadrature (leishsim.analysis.near_contact).
         type: object
         additionalProperties: false
@@ -456,6 +459,11 @@ properties:
               properties:
                 mode: {enum: [puller, pusher]}
                 theta_over_pi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+                roll_over_pi:
+                  description: Roll ψ/π of the beat plane about the cell axis (0, the planar configuration, by default); a rolled configuration adds ψ̇ to the rates checked.
+                  type: number
+                  minimum: -0.5
+                  maximum: 0.5
                 gap: {type: number, exclusiveMinimum: 0}
           flagellum_meshes:
             description: >

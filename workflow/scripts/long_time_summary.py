@@ -1,5 +1,5 @@
 """Tabulate every long-time run and sweep value (outcome, end state, contact point), the
-smallest and largest value of each sweep, and the step-convergence control."""
+smallest and largest value of each sweep, and the step-convergence controls."""
 
 from pathlib import Path
 
@@ -27,8 +27,10 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     Path(snakemake.output.tex).write_text(long_time_table_latex(table))
     sweep_ends(table, snakemake.params.sweep_parameters).to_csv(snakemake.output.sweep_ends, index=False,
                                                                 float_format="%.6g")
-    names = snakemake.params.step_check
-    (production, cell), (refined, _) = trajectories[names["production"]], trajectories[names["refined"]]
-    check = {**names, **running_mean_difference(production, refined, cell.period)}
-    print(check)
-    pd.DataFrame([check]).to_csv(snakemake.output.step_check, index=False, float_format="%.6g")
+    checks = []
+    for names in snakemake.params.step_checks:
+        (production, cell), (refined, _) = trajectories[names["production"]], trajectories[names["refined"]]
+        checks.append({**names, **running_mean_difference(production, refined, cell.period)})
+    checks = pd.DataFrame(checks)
+    print(checks.to_string())
+    checks.to_csv(snakemake.output.step_check, index=False, float_format="%.6g")

@@ -1,12 +1,14 @@
-"""Near-contact accuracy: the beat-averaged (ḣ, θ̇) at gaps below 0.01, under refinement.
+"""Near-contact accuracy: the beat-averaged (ḣ, θ̇, ψ̇) at gaps below 0.01, under refinement.
 
 The phase planes and the roll-rate map are evaluated down to gaps of a few thousandths,
 where the flagellum (radius 0.015, elements about 0.016 around by 0.05 along at the
 study's mesh) is closer to the wall than its own element size, and the wall image of
 each element is nearly singular. Whether the production discretisation resolves that
 gap flow is a question for refinement: at a few frozen configurations just above the
-contact height (:func:`~leishsim.analysis.phase_plane.contact_height`) the beat average
-F, G of :mod:`leishsim.analysis.phase_plane` is recomputed
+contact height (:func:`~leishsim.analysis.phase_plane.contact_height`) the beat-averaged
+rates of :func:`~leishsim.analysis.beat_plane.configuration_rates` (ḣ, θ̇ and the roll
+rate ψ̇; at ψ = 0 these are F, G of :mod:`leishsim.analysis.phase_plane`, and ψ̇
+vanishes by symmetry) are recomputed
 
 - on a sequence of flagellum meshes [points per band, bands, cap rings], the production
   mesh first, with the production quadrature, and
@@ -14,7 +16,7 @@ F, G of :mod:`leishsim.analysis.phase_plane` is recomputed
   wall image shares; settings that change :data:`~leishsim.stokes.assembly.DEFAULT_QUADRATURE`).
 
 The height of a configuration is fixed by the production swimmer, so every level solves
-the same (h, θ); the curved elements follow the exact tube, so the gap changes little
+the same (h, θ, ψ); the curved elements follow the exact tube, so the gap changes little
 between meshes, and each row records its own.
 
 Convergence (:func:`convergence_summary`), per configuration and rate v, with N the
@@ -32,16 +34,17 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from leishsim.analysis.phase_plane import averaging_error, contact_height, phase_samples, planar_rates
-from leishsim.dynamics.velocity import release_phase_states
+from leishsim.analysis.beat_plane import RATES, configuration_rates
+from leishsim.analysis.phase_plane import averaging_error, contact_height, phase_samples
 from leishsim.swimmer import Beat, Morphology, VirtualPromastigote
-from leishsim.swimmer.frames import planar_configuration
+from leishsim.swimmer.frames import rolled_orientation
 
-ROW_COLUMNS = ("mode", "theta_over_pi", "gap", "h", "level", "points_per_band", "bands", "cap_rings",
-               "refined_quadrature", "min_gap", "hdot", "thetadot", "hdot_error", "thetadot_error")
+CONFIGURATION_COLUMNS = ("mode", "theta_over_pi", "roll_over_pi", "gap")
+ROW_COLUMNS = (*CONFIGURATION_COLUMNS, "h", "level", "points_per_band", "bands", "cap_rings", "refined_quadrature",
+               "min_gap", *RATES, *(f"{rate}_error" for rate in RATES))
 #: the orders an observed order is searched in
 LOWEST_ORDER, HIGHEST_ORDER = 0.05, 20.0
-SUMMARY_COLUMNS = ("mode", "theta_over_pi", "gap", "h", "rate", "production", "finest", "extrapolated",
+SUMMARY_COLUMNS = (*CONFIGURATION_COLUMNS, "h", "rate", "production", "finest", "extrapolated",
                    "observed_order", "finest_error", "production_error", "quadrature_effect", "converged")
 
 
@@ -55,28 +58,30 @@ def mesh_swimmer(morphology, beat, mode, flagellum):
 
 
 def near_contact_rows(morphology, beat, configuration, flagellum_meshes, refined_quadrature, *, n_phases):
-    """F, G and their averaging errors at one near-contact configuration on every level.
+    """ḣ, θ̇, ψ̇ and their averaging errors at one near-contact configuration on every level.
 
-    ``configuration``: dict with mode, theta_over_pi and gap (above the production
-    swimmer's contact height over 4n phases); ``flagellum_meshes``: the meshes, the
+    ``configuration``: dict with mode, theta_over_pi, roll_over_pi (optional, 0 by default)
+    and gap (above the production swimmer's contact height over 4n phases at that θ and
+    ψ); ``flagellum_meshes``: the meshes, the
     production one first; ``refined_quadrature``: quadrature settings of the extra level on
     the production mesh. DataFrame with :data:`ROW_COLUMNS`, one row per level.
     """
-    theta = np.pi * configuration["theta_over_pi"]
+    theta, roll = np.pi * configuration["theta_over_pi"], np.pi * configuration.get("roll_over_pi", 0.0)
+    named = (configuration["mode"], configuration["theta_over_pi"], roll / np.pi, configuration["gap"])
     levels = [(mesh, None) for mesh in flagellum_meshes] + [(flagellum_meshes[0], dict(refined_quadrature))]
     production = mesh_swimmer(morphology, beat, configuration["mode"], flagellum_meshes[0])
-    h = contact_height(production, theta, n_phases=4 * n_phases) + configuration["gap"]
-    x0, orientation = planar_configuration(h, theta)
+    h = contact_height(production, theta, n_phases=4 * n_phases, roll=roll) + configuration["gap"]
+    x0, orientation = np.array([h, 0.0, 0.0]), rolled_orientation(theta, roll)
     rows = []
     for mesh, quadrature in levels:
         swimmer = mesh_swimmer(morphology, beat, configuration["mode"], mesh)
-        samples = phase_samples(swimmer, x0, orientation, planar_rates, n_phases=n_phases, quadrature=quadrature)
-        release_phase_states()  # each is met once: up to 1 GB apiece on the finest mesh
-        (hdot, thetadot), (hdot_error, thetadot_error) = samples.mean(axis=0), averaging_error(samples)
+        # each phase is met once, and a state of the finest mesh holds about 2 GB
+        samples = phase_samples(swimmer, x0, orientation, configuration_rates, n_phases=n_phases,
+                                quadrature=quadrature, keep_states=False)
         name = "×".join(str(n) for n in mesh) + (", refined quadrature" if quadrature else "")
-        rows.append((configuration["mode"], configuration["theta_over_pi"], configuration["gap"], h, name, *mesh,
-                     quadrature is not None, h - contact_height(swimmer, theta, n_phases=4 * n_phases), hdot,
-                     thetadot, hdot_error, thetadot_error))
+        rows.append((*named, h, name, *mesh, quadrature is not None,
+                     h - contact_height(swimmer, theta, n_phases=4 * n_phases, roll=roll),
+                     *samples.mean(axis=0), *averaging_error(samples)))
     return pd.DataFrame(rows, columns=list(ROW_COLUMNS))
 
 
@@ -98,7 +103,8 @@ def observed_order(values, resolutions):
 
 
 def convergence_summary(rows, tolerance):
-    """One row per configuration and rate (hdot, thetadot), :data:`SUMMARY_COLUMNS`.
+    """One row per configuration and rate (hdot, thetadot, and rolldot where the roll is not
+    0: at ψ = 0 it vanishes by symmetry), :data:`SUMMARY_COLUMNS`.
 
     ``rows``: :func:`near_contact_rows` of one or more configurations, with at least three
     meshes. production, finest: the values on the first and last mesh; observed_order,
@@ -109,12 +115,12 @@ def convergence_summary(rows, tolerance):
     (:func:`observed_order` refuses them) the estimates are NaN and the row is not converged.
     """
     summary = []
-    for (mode, theta_over_pi, gap), group in rows.groupby(["mode", "theta_over_pi", "gap"], sort=False):
+    for configuration, group in rows.groupby(list(CONFIGURATION_COLUMNS), sort=False):
         meshes = group[~group["refined_quadrature"]]
         quadrature = group[group["refined_quadrature"]].iloc[0]
         if len(meshes) < 3:
             raise ValueError("the convergence summary needs at least three flagellum meshes")
-        for rate in ("hdot", "thetadot"):
+        for rate in RATES if configuration[2] != 0.0 else RATES[:2]:
             values, resolutions = meshes[rate].to_numpy()[-3:], meshes["points_per_band"].to_numpy()[-3:]
             try:
                 order = observed_order(values, resolutions)
@@ -125,7 +131,7 @@ def convergence_summary(rows, tolerance):
             production = meshes[rate].iloc[0]
             effect = abs(quadrature[rate] - production) / abs(production)
             finest_error = step / abs(values[2])
-            summary.append((mode, theta_over_pi, gap, group["h"].iloc[0], rate, production, values[2], extrapolated,
+            summary.append((*configuration, group["h"].iloc[0], rate, production, values[2], extrapolated,
                             order, finest_error, abs(production - extrapolated) / abs(extrapolated), effect,
                             bool(finest_error <= tolerance and effect <= tolerance)))
     return pd.DataFrame(summary, columns=list(SUMMARY_COLUMNS))

@@ -22,7 +22,7 @@ and θ ∈ [0, π] covers the plane.
 import numpy as np
 import pandas as pd
 
-from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
+from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap, release_phase_states
 from leishsim.progress import Progress
 from leishsim.swimmer import VirtualPromastigote
 from leishsim.swimmer.frames import planar_configuration, rolled_orientation
@@ -55,14 +55,21 @@ def planar_rates(orientation, velocity, angular_velocity):
     return velocity[0], -angular_velocity[2]
 
 
-def phase_samples(swimmer, x0, orientation, rates, *, n_phases, quadrature=None):
+def phase_samples(swimmer, x0, orientation, rates, *, n_phases, quadrature=None, keep_states=True):
     """``rates(orientation, U, Ω)`` of the frozen configuration (x0, Q) at the n phase times:
-    array (n, k) for k rates. Raises ValueError if any phase reaches the wall."""
+    array (n, k) for k rates. Raises ValueError if any phase reaches the wall.
+
+    Without ``keep_states`` each phase's free-space state is freed once solved
+    (:func:`~leishsim.dynamics.velocity.release_phase_states`): a caller that meets every
+    phase once, such as a refinement study on meshes of a few GB per state, holds one at a time.
+    """
     samples = []
     for t in phase_times(swimmer, n_phases):
         velocity, angular_velocity = instantaneous_velocity(swimmer, t, x0=x0, orientation=orientation,
                                                             quadrature=quadrature)
         samples.append(rates(orientation, velocity, angular_velocity))
+        if not keep_states:
+            release_phase_states()
     return np.array(samples, dtype=float)
 
 
