@@ -20,7 +20,7 @@ from leishsim.geometry import merge
 from leishsim.stokes import reference
 from leishsim.stokes.assembly import single_layer_matrix
 from leishsim.stokes.solve import SingleLayer, solve_mobility
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 
 def cell_near_wall():

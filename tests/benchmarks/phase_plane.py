@@ -19,7 +19,7 @@ import numba  # noqa: E402 (after the thread limit)
 import numpy as np  # noqa: E402
 
 import leishsim.analysis.phase_plane as phase_plane  # noqa: E402
-from leishsim.swimmer import VirtualPromastigote  # noqa: E402
+from leishsim.swimmer.promastigote import VirtualPromastigote  # noqa: E402
 
 HEIGHTS = np.linspace(0.3, 3.0, 19)
 THETA = 0.45 * np.pi

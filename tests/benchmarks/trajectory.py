@@ -25,7 +25,7 @@ import leishsim.dynamics.integrate as integrate  # noqa: E402
 import leishsim.dynamics.velocity as velocity  # noqa: E402
 from leishsim.analysis.run_spec import RunSpec  # noqa: E402
 from leishsim.analysis.runs import run_swimmer, simulate_run  # noqa: E402
-from leishsim.swimmer import Morphology  # noqa: E402
+from leishsim.swimmer.morphology import Morphology  # noqa: E402
 
 RUNS = {
     "bulk (h = 2, θ = π/2, no force)": {"mode": "puller", "theta_over_pi": 0.5, "h": 2.0, "wall_force": 0.0},

@@ -11,8 +11,9 @@ from leishsim.analysis.long_time import (classify, configuration_path, contact_p
 from leishsim.analysis.phase_plane import contact_height
 from leishsim.analysis.run_spec import RunSpec, step_check_runs
 from leishsim.analysis.runs import run_swimmer
-from leishsim.swimmer import Morphology, VirtualPromastigote
 from leishsim.swimmer.frames import rolled_orientation
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
 CELL = VirtualPromastigote(COARSE)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 
 def test_default_cell_has_the_papers_dimensions_and_element_counts():

@@ -7,7 +7,7 @@ import pytest
 
 from leishsim.analysis.near_contact import (ROW_COLUMNS, convergence_summary, mesh_swimmer, near_contact_rows,
                                             observed_order)
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
 BEAT = {"amplitude": 0.18, "wavelength": 1.3, "frequency": 2.8, "mode": "puller"}

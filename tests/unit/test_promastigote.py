@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from leishsim.swimmer import VirtualPromastigote
 from leishsim.swimmer.beat import Beat
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 
 def analytic_material_velocity(beat, s, t):

@@ -12,7 +12,8 @@ from leishsim.stokes.assembly import element_geometry
 import leishsim.stokes.solve as solve
 from leishsim.stokes.solve import (SingleLayer, dense_factor, plus_rotated_blocks, resistance_matrix, solve_dense,
                                    solve_mobility, solve_preconditioned)
-from leishsim.swimmer import Morphology, VirtualPromastigote
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 
 @pytest.fixture(scope="module")

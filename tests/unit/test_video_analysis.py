@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from leishsim.io import read_table, write_table
+from leishsim.swimmer.beat import Beat
 from leishsim.video.analysis import (
     FIT_PARAMETERS,
     TABLE_ORDER,
@@ -53,10 +54,13 @@ def test_sine_fit_recovers_the_single_sine_beat_against_x1():
     x1 = np.linspace(0.0, 7.0, 120)
     A, k, phase = 1.77, 2 * np.pi / 4.21, 0.9
     x2 = A * (np.sin(k * x1 + phase) - np.sin(phase))
-    amplitude, wavenumber, fitted_phase, offset, rms = fit_sine(x1, x2)
+    amplitude, wavenumber, fitted_phase, offset, rms = fit_sine(x1, x2 + 0.3)
     assert amplitude == pytest.approx(A, rel=1e-8)
     assert wavenumber == pytest.approx(k, rel=1e-8)
+    assert fitted_phase == pytest.approx(phase, abs=1e-6) and offset == pytest.approx(0.3, abs=1e-6)
     assert rms < 1e-6
+    model = Beat(amplitude=amplitude, wavelength=2 * np.pi / wavenumber).displacement(x1, fitted_phase) + offset
+    np.testing.assert_allclose(model, x2 + 0.3, rtol=0, atol=1e-6)
 
 
 def test_spectral_peak_is_refined_between_bins():

@@ -8,8 +8,9 @@ import pytest
 from leishsim.analysis.beat_plane import RATES, configuration_rates, roll_rate_table
 from leishsim.analysis.phase_plane import beat_averaged_velocity, phase_samples
 from leishsim.dynamics.rotations import rotation_from_vector
-from leishsim.swimmer import Morphology, VirtualPromastigote
 from leishsim.swimmer.frames import axis_angle, orientation_rates, roll_angle, rolled_orientation
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
 PULLER = VirtualPromastigote(COARSE)

@@ -8,8 +8,9 @@ import pandas as pd
 
 from leishsim.dynamics import StepControl, WallForce, simulate
 from leishsim.dynamics.checkpoint import Checkpoint
-from leishsim.swimmer import Morphology, VirtualPromastigote
 from leishsim.swimmer.frames import planar_configuration
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 COARSE = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
 PERIOD = COARSE.period

@@ -12,7 +12,7 @@ from leishsim.analysis.drag import (axial_translation, cumulative_axial_drag, dr
 from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import icosphere
 from leishsim.stokes.solve import SingleLayer, solve_dense
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
 

@@ -8,8 +8,9 @@ from leishsim.analysis.phase_plane import (averaging_error, beat_averaged_veloci
                                            phase_plane_chunk, phase_velocities, plane_swimmer)
 from leishsim.dynamics import instantaneous_velocity
 from leishsim.dynamics.velocity import lab_mesh, minimum_gap
-from leishsim.swimmer import Morphology, VirtualPromastigote
 from leishsim.swimmer.frames import planar_configuration
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
 PULLER = VirtualPromastigote(COARSE)

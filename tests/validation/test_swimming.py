@@ -6,7 +6,9 @@ import pytest
 
 from leishsim.dynamics import StepControl, WallForce, instantaneous_velocity, simulate
 from leishsim.dynamics.integrate import trajectory_state
-from leishsim.swimmer import Beat, Morphology, VirtualPromastigote
+from leishsim.swimmer.beat import Beat
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 CELL = VirtualPromastigote()
 COARSE = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))

@@ -6,7 +6,7 @@ import pandas as pd
 from leishsim.analysis.drag import drag_difference_table
 from leishsim.io import write_table
 from leishsim.runtime import snakemake_job
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params

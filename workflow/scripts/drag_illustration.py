@@ -6,7 +6,7 @@ import numpy as np
 from leishsim.analysis.drag import axial_translation, cumulative_axial_drag
 from leishsim.io import write_table
 from leishsim.runtime import snakemake_job
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params

@@ -5,7 +5,7 @@ import numpy as np
 from leishsim.dynamics import StepControl, simulate
 from leishsim.io import write_table
 from leishsim.runtime import snakemake_job
-from leishsim.swimmer import VirtualPromastigote
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params

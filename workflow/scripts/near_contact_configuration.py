@@ -3,7 +3,7 @@
 from leishsim.analysis.near_contact import near_contact_rows
 from leishsim.io import write_table
 from leishsim.runtime import snakemake_job
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params

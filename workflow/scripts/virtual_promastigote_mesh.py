@@ -2,7 +2,7 @@
 
 from leishsim.io import meshes_to_frame, write_table
 from leishsim.runtime import snakemake_job
-from leishsim.swimmer import Morphology
+from leishsim.swimmer.morphology import Morphology
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     morphology = Morphology(**snakemake.params.swimmer)

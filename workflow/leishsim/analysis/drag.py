@@ -31,8 +31,8 @@ from leishsim.progress import Progress
 from leishsim.stokes.assembly import element_geometry, element_point
 from leishsim.stokes.quadrature import triangle_rule
 from leishsim.stokes.solve import SingleLayer, solve_dense
-from leishsim.swimmer import Morphology
 from leishsim.swimmer.frames import planar_configuration
+from leishsim.swimmer.morphology import Morphology
 
 log = logging.getLogger(__name__)
 

@@ -36,8 +36,10 @@ from scipy.optimize import brentq
 
 from leishsim.analysis.beat_plane import RATES, configuration_rates
 from leishsim.analysis.phase_plane import averaging_error, contact_height, phase_samples
-from leishsim.swimmer import Beat, Morphology, VirtualPromastigote
+from leishsim.swimmer.beat import Beat
 from leishsim.swimmer.frames import rolled_orientation
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 CONFIGURATION_COLUMNS = ("mode", "theta_over_pi", "roll_over_pi", "gap")
 ROW_COLUMNS = (*CONFIGURATION_COLUMNS, "h", "level", "points_per_band", "bands", "cap_rings", "refined_quadrature",

@@ -24,8 +24,8 @@ import pandas as pd
 
 from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap, release_phase_states
 from leishsim.progress import Progress
-from leishsim.swimmer import VirtualPromastigote
 from leishsim.swimmer.frames import planar_configuration, rolled_orientation
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 #: columns of :func:`phase_plane_chunk`
 COLUMNS = ("h", "theta", "roll", "min_gap", "masked", "hdot", "thetadot", "hdot_error", "thetadot_error")

@@ -4,8 +4,9 @@ import numpy as np
 
 from leishsim.analysis.run_spec import RunSpec
 from leishsim.dynamics import StepControl, WallForce, simulate
-from leishsim.swimmer import Morphology, VirtualPromastigote
 from leishsim.swimmer.frames import rolled_orientation
+from leishsim.swimmer.morphology import Morphology
+from leishsim.swimmer.promastigote import VirtualPromastigote
 
 
 def run_swimmer(swimmer, beat, run):

@@ -6,6 +6,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from leishsim.swimmer.beat import Beat  # noqa: E402
+
 
 def plot_video_frames(confined, bulk_montage, *, um_per_px, bulk_um_per_px):
     """Fig. 1: two confined phase-contrast frames and a dark-field montage of a bulk cell.
@@ -49,11 +51,13 @@ def plot_fourier_spectrum(frequencies, arclengths, power, *, frequency=None, max
 
 
 def plot_model_beat(waveforms, fits, *, frames=4):
-    """Fig. 4c: extracted waveforms (dashed) against the fitted single sine (solid) at a
-    few frames across a beat, each offset vertically.
+    """Fig. 4c: extracted waveforms (dashed, less their base offset d) against the
+    fitted beat (solid, :meth:`~leishsim.swimmer.beat.Beat.displacement`) at a few frames
+    across a beat, each offset vertically.
 
     ``waveforms``: list of (k, 2) cell-frame waveforms (x1, x2), µm; ``fits`` (n, ≥4):
-    their sine fits x2 = A sin(k x1 + φ) + c as rows (A µm, k rad/µm, φ rad, c µm, …).
+    their fits x2 = A [sin(k x1 + φ) − sin φ] + d as rows (A µm, k rad/µm, φ rad, d µm, …),
+    :func:`leishsim.video.analysis.fit_sine`.
     """
     figure, ax = plt.subplots(figsize=(3.6, 2.8))
     picks = np.linspace(0, len(waveforms) - 1, frames).astype(int)
@@ -61,10 +65,11 @@ def plot_model_beat(waveforms, fits, *, frames=4):
     for n, k in enumerate(picks):
         x1, x2 = waveforms[k].T
         A, wavenumber, phase, offset = fits[k, :4]
+        beat = Beat(amplitude=A, wavelength=2 * np.pi / wavenumber)  # the shape alone: any frequency
         line = np.linspace(x1.min(), x1.max(), 200)
         shift = n * spread
         ax.plot(x1, x2 - offset + shift, "--", color="tab:red", lw=1.2, label="data" if n == 0 else None)
-        ax.plot(line, A * np.sin(wavenumber * line + phase) + shift, "-", color="tab:blue", lw=1.0,
+        ax.plot(line, beat.displacement(line, phase) + shift, "-", color="tab:blue", lw=1.0,
                 label="single-sine model" if n == 0 else None)
     ax.set_xlabel("$x_1$ (µm)")
     ax.set_ylabel("$x_2$ (µm), offset per frame")

@@ -1,7 +1,7 @@
-"""The virtual promastigote: body and flagellum geometry, beat kinematics, cell frame."""
+"""The virtual promastigote: body and flagellum geometry (``morphology``), beat kinematics
+(``beat``, which the synthetic videos share), the cell and its meshes (``promastigote``)
+and the cell frame (``frames``).
 
-from leishsim.swimmer.beat import Beat
-from leishsim.swimmer.morphology import Morphology
-from leishsim.swimmer.promastigote import VirtualPromastigote
-
-__all__ = ["Beat", "Morphology", "VirtualPromastigote"]
+Nothing is imported here, so that a module needing only the beat (the videos) does not
+load the meshing and solver code, and the workflow reruns it only when the beat changes.
+"""

@@ -1,4 +1,5 @@
-"""The planar single-sine flagellar beat of the virtual promastigote, arclength conserved.
+"""The planar single-sine flagellar beat, arclength conserved: one model for the virtual
+promastigote, the synthetic videos and the tracker's fitted waveform.
 
 Cell frame (the package conventions, README.md) and Walker et al. (2019), eq. (6):
 for ξ ∈ [0, ξ*(t)]
@@ -9,9 +10,15 @@ with the phase φ(t) = +2πft for the puller (a wave travelling from tip to base
 φ(t) = −2πft for the pusher (the wave reversed). ξ*(t) makes the arclength
 
     s(ξ, φ) = ∫_0^ξ √(1 + (A k cos(kξ' + φ))²) dξ'
+            = √(1 + a²)/k · [E(kξ + φ | q) − E(φ | q)],   a = Ak,   q = a²/(1 + a²),
 
-equal to the flagellum length. Defaults: A = 0.18, λ = 1.3, f = 2.8 (28 Hz), in units
-of 10 µm and 0.1 s. The shape depends on t only through φ, so a pusher at t has
+E(· | q) the incomplete elliptic integral of the second kind (Abramowitz & Stegun 1964,
+17.2.8 with cos² = 1 − sin²), equal to the flagellum length.
+
+Units are the caller's: lengths in any one unit, the frequency per unit time. The
+simulation uses 10 µm and 0.1 s (defaults A = 0.18, λ = 1.3, f = 2.8, i.e. 28 Hz), the
+videos µm and s. Every method broadcasts its arguments (ξ, φ, s arrays of any
+compatible shapes). The shape depends on t only through φ, so a pusher at t has
 exactly the shape of the puller at −t.
 """
 
@@ -19,20 +26,21 @@ import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
+from scipy.special import ellipe, ellipeinc
 
 MODES = ("puller", "pusher")
 
-# composite Gauss–Legendre for s(ξ): the integrand is analytic, so 8 panels of 16
-# points reach round-off for the study's beat (kA ≈ 0.87)
-_PANELS = 8
-_NODES, _WEIGHTS = np.polynomial.legendre.leggauss(16)
-_NEWTON_ITERATIONS = 50
+_NEWTON_ITERATIONS = 100
+# |Δξ| at which the inversion has converged, relative to max(ξ, λ): a few rounding errors
+_PARAMETER_TOLERANCE = 8.0 * np.finfo(float).eps
 
 
 def reduced_phase(phase):
-    """φ reduced to [−π, π]: the shape is 2π-periodic in φ, and sin(kξ + φ) of a phase of
-    many beats carries a round-off of ε|φ| that would stall Newton's iteration."""
-    return math.remainder(float(phase), 2.0 * math.pi)
+    """φ reduced to [−π, π] (arrays elementwise, odd in φ): the shape is 2π-periodic in φ,
+    and sin(kξ + φ) of a phase of many beats carries a round-off of ε|φ| that would stall
+    the inversion of s(ξ, φ)."""
+    phase = np.asarray(phase, dtype=float)
+    return phase - 2.0 * math.pi * np.round(phase / (2.0 * math.pi))
 
 
 @dataclass(frozen=True)
@@ -71,33 +79,64 @@ class Beat:
         """φ(t) = ±2πf t (exact negation between the modes: see the module docstring)."""
         return self.phase_rate * t
 
+    def displacement(self, xi, phase):
+        """x2(ξ, φ) = A [sin(kξ + φ) − sin φ]."""
+        phase = reduced_phase(phase)
+        return self.amplitude * (np.sin(self.wavenumber * np.asarray(xi, dtype=float) + phase) - np.sin(phase))
+
+    def slope(self, xi, phase):
+        """∂x2/∂ξ = A k cos(kξ + φ)."""
+        return self.amplitude * self.wavenumber * np.cos(self.wavenumber * np.asarray(xi, dtype=float)
+                                                         + reduced_phase(phase))
+
+    def curvature(self, xi, phase):
+        """Signed curvature κ = x2'' / (1 + x2'²)^(3/2) of the centreline, x2'' = −A k² sin(kξ + φ)."""
+        angle = self.wavenumber * np.asarray(xi, dtype=float) + reduced_phase(phase)
+        slope = self.amplitude * self.wavenumber * np.cos(angle)
+        return -self.amplitude * self.wavenumber**2 * np.sin(angle) / (1.0 + slope * slope) ** 1.5
+
     def shape(self, xi, phase):
         """Centreline points (…, 3) at parameters ξ (…) for the phase φ."""
-        phase = reduced_phase(phase)
-        xi = np.asarray(xi, dtype=float)
-        x2 = self.amplitude * (np.sin(self.wavenumber * xi + phase) - math.sin(phase))
+        xi, x2 = np.broadcast_arrays(np.asarray(xi, dtype=float), self.displacement(xi, phase))
         return np.stack([xi, x2, np.zeros_like(xi)], axis=-1)
 
-    def _speed(self, xi, phase):
-        """|∂x/∂ξ| = √(1 + (A k cos(kξ + φ))²)."""
-        slope = self.amplitude * self.wavenumber * np.cos(self.wavenumber * xi + phase)
-        return np.sqrt(1.0 + slope * slope)
+    def _elliptic_parameter(self):
+        """(a, q): the largest slope a = Ak and the parameter q = a²/(1 + a²) of E."""
+        a = self.amplitude * self.wavenumber
+        return a, a * a / (1.0 + a * a)
 
     def arclength(self, xi, phase):
-        """s(ξ, φ) for a scalar ξ ≥ 0, by composite Gauss–Legendre quadrature."""
+        """s(ξ, φ), the elliptic integral of the module docstring; ξ ≥ 0 and φ broadcast."""
+        a, q = self._elliptic_parameter()
         phase = reduced_phase(phase)
-        edges = np.linspace(0.0, float(xi), _PANELS + 1)
-        half = 0.5 * np.diff(edges)
-        nodes = (edges[:-1] + half)[:, None] + half[:, None] * _NODES
-        return float(np.sum(half[:, None] * _WEIGHTS * self._speed(nodes, phase)))
+        angle = self.wavenumber * np.asarray(xi, dtype=float) + phase
+        return (math.sqrt(1.0 + a * a) / self.wavenumber * (ellipeinc(angle, q) - ellipeinc(phase, q)))[()]
+
+    def _speed(self, xi, phase):
+        """ds/dξ = √(1 + (A k cos(kξ + φ))²), in [1, √(1 + a²)]."""
+        slope = self.slope(xi, phase)
+        return np.sqrt(1.0 + slope * slope)
 
     def parameter_at(self, arclength, phase):
-        """ξ with s(ξ, φ) = ``arclength``, by Newton's method to round-off (|Δξ| ≤ 4 ε ξ)."""
-        phase = reduced_phase(phase)
-        xi = float(arclength)  # s ≥ ξ, so Newton from above converges monotonically
+        """ξ with s(ξ, φ) = ``arclength`` (s ≥ 0 and φ broadcast), to a few rounding errors.
+
+        Newton's method from ξ = s / ⟨ds/dξ⟩ (the mean speed over a wavelength,
+        √(1 + a²) · 2E(q)/π), kept inside the bracket [s/√(1 + a²), s] (the speed lies in
+        [1, √(1 + a²)]) by bisection whenever a step would leave it.
+        """
+        a, q = self._elliptic_parameter()
+        target, phase = np.broadcast_arrays(np.asarray(arclength, dtype=float), reduced_phase(phase))
+        low, high = target / math.sqrt(1.0 + a * a), target.copy()
+        xi = np.clip(target / (math.sqrt(1.0 + a * a) * ellipe(q) * 2.0 / math.pi), low, high)
+        tolerance = _PARAMETER_TOLERANCE * np.maximum(target, self.wavelength)
         for _ in range(_NEWTON_ITERATIONS):
-            step = (self.arclength(xi, phase) - arclength) / float(self._speed(xi, phase))
-            xi -= step
-            if abs(step) <= 4.0 * np.finfo(float).eps * max(xi, 1.0):
-                return xi
-        raise RuntimeError(f"arclength inversion did not converge for s = {arclength}, φ = {phase}")
+            excess = self.arclength(xi, phase) - target
+            high = np.where(excess > 0, xi, high)
+            low = np.where(excess <= 0, xi, low)
+            newton = xi - excess / self._speed(xi, phase)
+            new = np.where((newton >= low) & (newton <= high), newton, 0.5 * (low + high))
+            converged = (np.abs(new - xi) <= tolerance) | (high - low <= tolerance)
+            xi = new
+            if np.all(converged):
+                return xi[()]
+        raise RuntimeError(f"arclength inversion did not converge for s = {arclength}, φ = {phase} ({self})")

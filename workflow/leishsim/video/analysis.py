@@ -11,9 +11,10 @@
   near-Gaussian main lobe: error ≪ a bin). Bad frames inside the run are interpolated
   in time, so the series keep the video's frame rate.
 - Wavelength and amplitude against x1 (not along arclength): each good frame's waveform
-  is fitted by least squares with the model x2 = A sin(k x1 + φ) + c, the single-sine
-  beat of Walker et al. (2019, eq. 6) with c = −A sin φ; λ = 2π/k and A are the
-  medians over the run.
+  is fitted by least squares with the beat of the virtual promastigote
+  (:meth:`leishsim.swimmer.beat.Beat.displacement`, Walker et al. 2019, eq. 6) shifted
+  by a base offset d, x2 = A [sin(k x1 + φ) − sin φ] + d: d takes up the traced base's
+  distance from the beat's axis; λ = 2π/k and A are the medians over the run.
 
 The spectrum and the fits are kept in the BeatAnalysis and stored by the tracking job as
 tables (:func:`tracking_tables`), so the figures show the data the parameters came from.
@@ -35,7 +36,7 @@ LENGTH_TOLERANCE = 0.2
 #: bad frames in a row allowed inside an analysed run (bridged by interpolation in time)
 MAX_GAP = 2
 #: the columns of a fits table after ``frame`` and ``fitted``: the sine fit's A (µm),
-#: k (rad/µm), φ (rad), c (µm) and its rms residual (µm), in BeatAnalysis.fits's order
+#: k (rad/µm), φ (rad), base offset d (µm) and its rms residual (µm), in BeatAnalysis.fits's order
 FIT_PARAMETERS = ("amplitude_um", "wavenumber_rad_per_um", "phase_rad", "offset_um", "rms_um")
 #: the columns that fix the row order of each table of :func:`tracking_tables` (for ``sort_by``)
 TABLE_ORDER = {"waveform": ["frame", "index"], "spectrum": ["frequency_hz", "arclength_um"], "fits": ["frame"]}
@@ -188,10 +189,12 @@ def spectral_peak(frequencies, power):
 
 
 def fit_sine(x1, x2, wavelengths=(1.0, 30.0)):
-    """Least-squares x2 = A sin(k x1 + φ) + c: returns (A, k, φ, c, rms).
+    """Least-squares x2 = A [sin(k x1 + φ) − sin φ] + d: returns (A, k, φ, d, rms).
 
-    For each k the model is linear in (A cos φ, A sin φ, c); k is found by a scan of
-    wavelengths in ``wavelengths`` (µm) and refined by Brent's method.
+    The model is the beat's displacement (:class:`~leishsim.swimmer.beat.Beat` with A and
+    λ = 2π/k) plus a base offset d. Written A sin(k x1 + φ) + c, c = d − A sin φ, it is
+    linear in (A cos φ, A sin φ, c) for each k; k is found by a scan of wavelengths in
+    ``wavelengths`` (µm) and refined by Brent's method.
     """
     grid = 2 * np.pi / np.geomspace(wavelengths[1], wavelengths[0], 120)
     values = _sine_fits(x1, x2, grid)[1]
@@ -200,7 +203,7 @@ def fit_sine(x1, x2, wavelengths=(1.0, 30.0)):
     k = minimize_scalar(lambda k: _sine_fits(x1, x2, np.array([k]))[1][0], bounds=bracket, method="bounded",
                         options={"xatol": 1e-10}).x
     (a, b, c), residual = (value[0] for value in _sine_fits(x1, x2, np.array([k])))
-    return np.hypot(a, b), k, np.arctan2(b, a), c, np.sqrt(residual / len(x1))
+    return np.hypot(a, b), k, np.arctan2(b, a), c + b, np.sqrt(residual / len(x1))
 
 
 def _sine_fits(x1, x2, wavenumbers):

@@ -6,13 +6,9 @@ x1 from the body centroid to the base; for ξ ∈ [0, ξ*(t)] the flagellum is
 
     x1 = ξ,   x2 = A [sin(kξ + φ(t)) − sin φ(t)],   k = 2π/λ,   φ(t) = 2πft + φ0,
 
-with ξ*(t) such that its arclength equals the flagellum length L_f. The arclength is an
-incomplete elliptic integral of the second kind,
-
-    s(ξ, φ) = √(1 + m²)/k · [E(kξ + φ | q) − E(φ | q)],   m = Ak,   q = m²/(1 + m²),
-
-inverted by a safeguarded Newton iteration (ds/dξ = √(1 + m² cos²(kξ + φ)) ∈ [1, √(1 + m²)]).
-The body is an ellipse of length L_b and width W_b centred at x1 = −L_b/2, so that its
+with ξ*(t) such that its arclength equals the flagellum length L_f: the beat of the
+virtual promastigote (:class:`leishsim.swimmer.beat.Beat`, here in µm and s). The body is
+an ellipse of length L_b and width W_b centred at x1 = −L_b/2, so that its
 anterior pole is the base.
 
 Lab frame: image x = column, y = row, in pixels; µm = px × um_per_px, pixel (row r,
@@ -47,7 +43,8 @@ from dataclasses import dataclass, replace
 import cv2
 import numpy as np
 import pandas as pd
-from scipy.special import ellipe, ellipeinc
+
+from leishsim.swimmer.beat import Beat
 
 CENTRELINE_POINTS = 101
 
@@ -87,12 +84,15 @@ class CellParameters:
     initial_base_um: tuple[float, float] = (28.0, 25.6)
 
     def __post_init__(self):
-        for name in ("frequency_hz", "wavelength_um", "flagellum_length_um", "body_length_um",
+        for name in ("frequency_hz", "wavelength_um", "amplitude_um", "flagellum_length_um", "body_length_um",
                      "body_width_um", "flagellum_width_um"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"CellParameters.{name} must be positive, got {getattr(self, name)!r}")
-        if not self.amplitude_um >= 0:
-            raise ValueError(f"CellParameters.amplitude_um must be ≥ 0, got {self.amplitude_um!r}")
+
+    @property
+    def beat(self):
+        """The cell's flagellar wave (a puller) in µm and Hz."""
+        return Beat(amplitude=self.amplitude_um, wavelength=self.wavelength_um, frequency=self.frequency_hz)
 
 
 @dataclass(frozen=True)
@@ -159,62 +159,11 @@ def beat_parameters(cell):
     }
 
 
-# --- the beat in the cell frame ---------------------------------------------------------
-
-def _wave(cell):
-    """(A, k, m, q): amplitude µm, wavenumber 1/µm, slope m = Ak, elliptic parameter q."""
-    k = 2.0 * math.pi / cell.wavelength_um
-    m = cell.amplitude_um * k
-    return cell.amplitude_um, k, m, m * m / (1.0 + m * m)
-
+# --- the cell in the cell frame ---------------------------------------------------------
 
 def _phase(cell, t):
-    """φ(t) = 2πft + φ0 reduced to [0, 2π): the shape is 2π-periodic in φ."""
-    return np.mod(2.0 * math.pi * cell.frequency_hz * np.asarray(t, dtype=float) + cell.initial_phase,
-                  2.0 * math.pi)
-
-
-def _arclength(cell, xi, phase):
-    """s(ξ, φ) µm (elliptic integral, module docstring); ξ, φ broadcast."""
-    _, k, m, q = _wave(cell)
-    return math.sqrt(1.0 + m * m) / k * (ellipeinc(k * xi + phase, q) - ellipeinc(phase, q))
-
-
-def _speed(cell, xi, phase):
-    """ds/dξ = √(1 + m² cos²(kξ + φ))."""
-    _, k, m, _ = _wave(cell)
-    slope = m * np.cos(k * xi + phase)
-    return np.sqrt(1.0 + slope * slope)
-
-
-def _parameter_at(cell, arclength, phase, max_iterations=100):
-    """ξ with s(ξ, φ) = ``arclength`` (arrays broadcast), to 1e-13 relative.
-
-    Newton's method from ξ = s / ⟨ds/dξ⟩, kept inside the bracket [s/√(1 + m²), s]
-    (the speed lies in [1, √(1 + m²)]) by bisection whenever a step would leave it.
-    """
-    _, _, m, q = _wave(cell)
-    target, phase = np.broadcast_arrays(np.asarray(arclength, dtype=float), np.asarray(phase, dtype=float))
-    low, high = target / math.sqrt(1.0 + m * m), target.copy()
-    mean_speed = math.sqrt(1.0 + m * m) * ellipe(q) * 2.0 / math.pi
-    xi = np.clip(target / mean_speed, low, high)
-    for _ in range(max_iterations):
-        excess = _arclength(cell, xi, phase) - target
-        high = np.where(excess > 0, xi, high)
-        low = np.where(excess <= 0, xi, low)
-        newton = xi - excess / _speed(cell, xi, phase)
-        new = np.where((newton >= low) & (newton <= high), newton, 0.5 * (low + high))
-        converged = np.abs(new - xi) <= 1e-13 * np.maximum(np.abs(new), 1.0)
-        xi = new
-        if np.all(converged):
-            return xi
-    raise RuntimeError(f"arclength inversion did not converge for {cell}")
-
-
-def _flagellum_cell_frame(cell, xi, phase):
-    """x2 = A [sin(kξ + φ) − sin φ] µm at ξ (…, n) for phases φ (…, 1)."""
-    a, k, _, _ = _wave(cell)
-    return a * (np.sin(k * xi + phase) - np.sin(phase))
+    """φ(t) = 2πft + φ0 (rad) at times t (…) s."""
+    return cell.beat.phase(np.asarray(t, dtype=float)) + cell.initial_phase
 
 
 def _body_outline_cell_frame(cell, shrink_um=0.0, n=_BODY_VERTICES):
@@ -257,9 +206,9 @@ def centreline(cell, t, n_points=CENTRELINE_POINTS):
     t = np.atleast_1d(np.asarray(t, dtype=float))
     s = np.linspace(0.0, cell.flagellum_length_um, n_points)
     phase = _phase(cell, t)[:, None]
-    xi = _parameter_at(cell, s[None, :], phase)
+    xi = cell.beat.parameter_at(s[None, :], phase)
     base, heading = placement(cell, t)
-    return s, _to_lab(base, heading, xi, _flagellum_cell_frame(cell, xi, phase))
+    return s, _to_lab(base, heading, xi, cell.beat.displacement(xi, phase))
 
 
 def frame_limits_um(imaging):
@@ -299,11 +248,11 @@ def _outline_envelope(shape, n_phases=256):
     centre = np.array([-0.5 * shape.body_length_um, 0.0])
     body = centre + (_body_outline_cell_frame(shape, n=n_body) - centre) / math.cos(math.pi / n_body)
     phase = np.linspace(0.0, 2.0 * math.pi, n_phases, endpoint=False)[:, None]
-    tip = _parameter_at(shape, shape.flagellum_length_um, phase)
+    tip = shape.beat.parameter_at(shape.flagellum_length_um, phase)
     xi = np.linspace(0.0, tip.max(), _polyline_points(shape))
-    x2 = np.where(xi <= tip, _flagellum_cell_frame(shape, xi, phase), np.nan)
+    x2 = np.where(xi <= tip, shape.beat.displacement(xi, phase), np.nan)
     reached = ~np.all(np.isnan(x2), axis=0)
-    tips = np.column_stack([tip[:, 0], _flagellum_cell_frame(shape, tip, phase)[:, 0]])
+    tips = np.column_stack([tip[:, 0], shape.beat.displacement(tip, phase)[:, 0]])
     return body, np.concatenate([np.column_stack([xi[reached], np.nanmax(x2[:, reached], axis=0)]),
                                  np.column_stack([xi[reached], np.nanmin(x2[:, reached], axis=0)]), tips])
 
@@ -368,13 +317,10 @@ def _flagellum_ribbons(cell, xi_tip, phase, half_width):
     leave empty. The sliver so left out, beyond the centre of curvature and less than
     half_width − ρ deep, is far below the PSF's size.
     """
-    a, k, m, _ = _wave(cell)
+    beat = cell.beat
     xi = xi_tip[:, None] * np.linspace(0.0, 1.0, _polyline_points(cell))
-    angle = k * xi + phase[:, None]
-    x2 = a * (np.sin(angle) - np.sin(phase)[:, None])
-    slope = m * np.cos(angle)
+    x2, slope, curvature = (f(xi, phase[:, None]) for f in (beat.displacement, beat.slope, beat.curvature))
     norm = np.sqrt(1.0 + slope * slope)
-    curvature = -a * k * k * np.sin(angle) / norm ** 3
     radius = 1.0 / np.maximum(np.abs(curvature), 1e-12)
     plus = np.where(curvature > 0, np.minimum(half_width, radius), half_width)
     minus = np.where(curvature < 0, np.minimum(half_width, radius), half_width)
@@ -406,7 +352,7 @@ def _optical_thickness(cell, imaging):
     offsets = _exposure_offsets(cell, imaging)
     times = np.arange(imaging.n_frames)[:, None] / imaging.fps + offsets  # (n_frames, n_sub)
     phases = _phase(cell, times)
-    tips = _parameter_at(cell, cell.flagellum_length_um, phases)
+    tips = cell.beat.parameter_at(cell.flagellum_length_um, phases)
     bases, headings = placement(cell, times)
     to_thickness = scale / (255.0 * len(offsets))  # canvas sums → mean D
 
