@@ -209,7 +209,7 @@ validation:
     - [6, 25, 1]
     - [12, 49, 3]
     - [24, 97, 7]
-  # the beat-averaged (ḣ, θ̇) just above contact, on finer flagellum meshes and a finer near-wall quadrature
+  # the beat-averaged (ḣ, θ̇, ψ̇) just above contact, on finer flagellum meshes and a finer near-wall quadrature
   near_contact:
     configurations:
       - {mode: puller, theta_over_pi: 0.5, gap: 0.005}

@@ -76,7 +76,7 @@ rule solver_convergence_figure:
         "../scripts/solver_convergence_figure.py"
 
 
-# Near-contact accuracy (issue 17): the beat-averaged (ḣ, θ̇) just above the contact height
+# Near-contact accuracy (issue 17): the beat-averaged (ḣ, θ̇, ψ̇) just above the contact height
 # under refinement of the flagellum mesh and the near-wall quadrature, one job per configuration.
 NEAR_CONTACT = config["validation"]["near_contact"]
 

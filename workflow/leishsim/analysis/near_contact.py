@@ -64,9 +64,9 @@ def near_contact_rows(morphology, beat, configuration, flagellum_meshes, refined
 
     ``configuration``: dict with mode, theta_over_pi, roll_over_pi (optional, 0 by default)
     and gap (above the production swimmer's contact height over 4n phases at that θ and
-    ψ); ``flagellum_meshes``: the meshes, the
-    production one first; ``refined_quadrature``: quadrature settings of the extra level on
-    the production mesh. DataFrame with :data:`ROW_COLUMNS`, one row per level.
+    ψ); ``flagellum_meshes``: the meshes, the production one first;
+    ``refined_quadrature``: quadrature settings of the extra level on the production mesh.
+    DataFrame with :data:`ROW_COLUMNS`, one row per level.
     """
     theta, roll = np.pi * configuration["theta_over_pi"], np.pi * configuration.get("roll_over_pi", 0.0)
     named = (configuration["mode"], configuration["theta_over_pi"], roll / np.pi, configuration["gap"])
@@ -118,11 +118,12 @@ def convergence_summary(rows, tolerance):
     """
     summary = []
     for configuration, group in rows.groupby(list(CONFIGURATION_COLUMNS), sort=False):
+        rolled = dict(zip(CONFIGURATION_COLUMNS, configuration))["roll_over_pi"] != 0.0
         meshes = group[~group["refined_quadrature"]]
         quadrature = group[group["refined_quadrature"]].iloc[0]
         if len(meshes) < 3:
             raise ValueError("the convergence summary needs at least three flagellum meshes")
-        for rate in RATES if configuration[2] != 0.0 else RATES[:2]:
+        for rate in RATES if rolled else RATES[:2]:  # ψ̇ vanishes at ψ = 0
             values, resolutions = meshes[rate].to_numpy()[-3:], meshes["points_per_band"].to_numpy()[-3:]
             try:
                 order = observed_order(values, resolutions)
