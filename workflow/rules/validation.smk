@@ -97,7 +97,7 @@ rule near_contact_configuration:
         flagellum_meshes=NEAR_CONTACT["flagellum_meshes"],
         refined_quadrature=NEAR_CONTACT["refined_quadrature"],
         n_phases=NEAR_CONTACT["n_phases"],
-    # two threads, so that one runs at a time: the finest mesh holds about 8 GB
+    # two threads for the LU of the finest mesh, whose job holds about 5 GB
     threads: 2
     log:
         "results/logs/validation/near_contact_{configuration}.log",

@@ -21,3 +21,6 @@ set-resources:
     runtime: 240
   sweep_member:
     runtime: 120
+  near_contact_configuration:  # the finest flagellum mesh: about 5 GB, 8 min on 2 cores
+    mem_mb: 8000
+    runtime: 60
