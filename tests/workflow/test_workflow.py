@@ -116,7 +116,9 @@ def test_long_time_table_lists_every_run_with_an_outcome(quick_run):
     from leishsim.analysis.long_time import OUTCOMES
 
     table = pd.read_csv(quick_run / "results/tables/long_time.csv")
-    assert len(table) == 27 + 8  # the quick config's runs and sweep values
+    quick = yaml.safe_load((quick_run / "config" / "quick.yaml").read_text())
+    runs = len(quick["long_time"]["runs"]) + sum(len(sweep["values"]) for sweep in quick["sweeps"].values())
+    assert runs > 30 and len(table) == runs  # every run and sweep value of the quick config
     assert table["outcome"].isin(OUTCOMES).all()
     collision = table.set_index("run").loc["collision"]
     assert collision["outcome"] == "contact" and collision["contact_part"] == "flagellum"
