@@ -36,6 +36,7 @@ include: "workflow/rules/phase_plane.smk"
 include: "workflow/rules/trajectories.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/video.smk"
+include: "workflow/rules/population.smk"
 include: "workflow/rules/paper.smk"
 
 
@@ -62,6 +63,8 @@ rule all:
         rules.model_beat_figure.output,
         rules.tracking_accuracy.output,
         rules.user_videos_table.output if config["videos"] else [],
+        rules.population_behaviour_table.output,
+        rules.population_behaviour_figure.output,
         rules.paper_values.output,
         rules.manuscript.output if HAVE_TEX else [],
     default_target: True

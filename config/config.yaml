@@ -202,6 +202,19 @@ video:
 #   - {name: my_cell, path: data/my_cell.avi, fps: 200, um_per_px: 0.1, condition: wild type}
 videos: []
 
+# Each tracked cell simulated as itself (README: the population's boundary behaviour): the
+# first `cells` of the default-condition population and every video above, each from the
+# same tip-first start a given gap from the wall, without a surface force.
+population_runs:
+  cells: 36  # about 19 minutes of the paper's run on 2 cores (README)
+  approach: {theta_over_pi: 0.35, start_gap: 0.5, beats: 60, steps_per_beat: 20}
+  mesh:
+    band_length_per_bend_radius: 0.75
+    min_bend_radius_per_flagellum_radius: 1.5
+    max_bands: 120
+    base_gaps: [0.01, 0.02, 0.03, 0.04, 0.05]
+    clearance_phases: 32
+
 validation:
   body_subdivisions: 2
   convergence_subdivisions: [1, 2, 3, 4]

@@ -128,6 +128,16 @@ video:
   degraded_population: 3
   cells_per_job: 4  # two batches of the default condition, one uneven
 
+population_runs:
+  cells: 3  # cell_001 bends too tightly: the quick run builds a row of each kind
+  approach: {theta_over_pi: 0.35, start_gap: 0.1, beats: 1.5, steps_per_beat: 8}
+  mesh:
+    band_length_per_bend_radius: 3.0
+    min_bend_radius_per_flagellum_radius: 1.5
+    max_bands: 40
+    base_gaps: [0.01, 0.02, 0.03, 0.04, 0.05]
+    clearance_phases: 8
+
 validation:
   convergence_subdivisions: [1, 2, 3]
   tube_resolutions:

@@ -14,6 +14,7 @@ from leishsim.video.analysis import (
     dominant_frequency,
     fit_sine,
     fits_from_table,
+    per_beat_standard_error,
     spectral_peak,
     spectrum_from_table,
     tracking_tables,
@@ -148,3 +149,31 @@ def test_a_video_that_did_not_track_stores_empty_tables_with_the_same_columns():
         table = tracking_tables(analysis)[name]
         assert empty.empty and list(empty.columns) == list(table.columns), name
         assert list(empty.dtypes) == list(table.dtypes), name
+
+
+def test_the_per_beat_standard_error_is_the_spread_of_whole_beats_over_their_root_count():
+    frames_per_beat = 6.4
+    frames = np.arange(3, 3 + 64)  # ten whole beats from frame 3 (the run's start)
+    beat_values = np.array([1.0, 1.3, 0.8, 1.1, 0.9, 1.2, 1.0, 0.7, 1.4, 1.05])
+    beat_of_frame = np.floor((frames - 3) / frames_per_beat).astype(int)
+    values = beat_values[beat_of_frame] + 1e-9 * np.sin(frames)  # the within-beat scatter leaves the medians
+    expected = np.std(beat_values, ddof=1) / np.sqrt(10)
+    assert per_beat_standard_error(values, frames, frames_per_beat) == pytest.approx(expected, rel=1e-6)
+    # a beat short of half its frames is left out (16 frames: the third beat has 3 of 6.4),
+    # and under two beats there is no estimate
+    def first(n):
+        return per_beat_standard_error(values[:n], frames[:n], frames_per_beat)
+
+    assert first(16) == pytest.approx(np.std(beat_values[:2], ddof=1) / np.sqrt(2), rel=1e-6)
+    assert first(17) == pytest.approx(np.std(beat_values[:3], ddof=1) / np.sqrt(3), rel=1e-6)
+    assert np.isnan(first(9))
+
+
+def test_each_measured_parameter_carries_a_standard_error():
+    analysis = analyse_traces(_beating_run(), FPS, start=7).parameters()
+    # a noiseless beat of fixed shape: every error is that of the fit's tolerance, the
+    # frequency's a small part of a bin
+    for name in ("wavelength_um", "amplitude_um", "flagellum_length_um", "body_length_um"):
+        error = analysis[name.replace("_um", "_se_um")]
+        assert 0.0 <= error < 1e-8 * analysis[name], name
+    assert 0.0 <= analysis["frequency_se_hz"] < 0.02 * analysis["frequency_hz"]

@@ -29,8 +29,9 @@ def quick_population(root):
 def key_numbers(root):
     """{name: number or text} from the quick run under ``root``, read at full precision from its
     parquet files: the drag table, the phase-plane field at every solved grid point, every
-    tracked cell's fitted beat parameters, and the end state of every long-time run and sweep
-    value (:func:`leishsim.analysis.long_time.run_summary`)."""
+    tracked cell's fitted beat parameters, the end state of every long-time run and sweep
+    value (:func:`leishsim.analysis.long_time.run_summary`), and the outcome, time to contact and
+    angle at contact of each cell simulated as itself."""
     from leishsim.analysis.long_time import run_summary
     from leishsim.analysis.runs import swimmer_of
     from leishsim.io import read_table
@@ -56,6 +57,11 @@ def key_numbers(root):
         summary = run_summary(swimmer_of(provenance["parameters"]), trajectory)
         for column in ("outcome", "final_h", "final_theta_over_pi", "final_roll_over_pi", "duration"):
             numbers[f"long_time/{name}/{column}"] = summary[column]
+    for path in sorted((results / "population" / "default").glob("*.parquet")):
+        row = read_table(path)[0].iloc[0]
+        for column in ("status", "outcome", "time_to_contact_s", "contact_theta_over_pi"):
+            if isinstance(row[column], str) or np.isfinite(row[column]):  # NaN: not simulated, or no contact
+                numbers[f"population/{row['cell']}/{column}"] = row[column]
     return {key: value if isinstance(value, str) else float(value) for key, value in numbers.items()}
 
 

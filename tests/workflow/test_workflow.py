@@ -38,7 +38,9 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/figures/configu
             *(f"results/movies/{run}.webm" for run in ("collision", "deflection_passive", "puller_parallel",
                                                       "pusher_parallel")),
             *(f"results/figures/sweep_{sweep}.pdf"
-              for sweep in ("body_length_repulsive", "body_length_passive", "aspect_ratio", "wall_force"))]
+              for sweep in ("body_length_repulsive", "body_length_passive", "aspect_ratio", "wall_force")),
+            "results/tables/population_behaviour.csv", "results/tables/population_summary.csv",
+            "results/figures/population_behaviour.pdf"]
 
 
 def test_quick_config_builds_every_product(quick_run):
@@ -123,6 +125,27 @@ def test_long_time_table_lists_every_run_with_an_outcome(quick_run):
     collision = table.set_index("run").loc["collision"]
     assert collision["outcome"] == "contact" and collision["contact_part"] == "flagellum"
     assert collision["contact_distance_from_tip"] < 0.1  # head-on, the tip touches first
+
+
+def test_population_table_has_a_row_per_sampled_cell_with_its_outcome_or_reason(quick_run):
+    from leishsim.analysis.long_time import OUTCOMES
+    from leishsim.io import read_table
+
+    table = pd.read_csv(quick_run / "results/tables/population_behaviour.csv").set_index("cell")
+    assert list(table.index) == ["cell_000", "cell_001", "cell_002"]  # population_runs.cells of quick.yaml
+    refused = table.loc["cell_001"]
+    assert refused["status"].startswith("not simulated: the beat bends the flagellum")
+    assert refused["bend_radius_um"] < 0.225  # 1.5 radii of the 0.3 µm flagellum
+    simulated = table.drop(index="cell_001")
+    assert (simulated["status"] == "simulated").all() and simulated["outcome"].isin(OUTCOMES).all()
+    for cell, row in simulated.iterrows():
+        tracked = read_table(quick_run / f"results/tracking/default/{cell}_beat.parquet")[0].iloc[0]
+        assert row["amplitude_um"] == pytest.approx(tracked["amplitude_um"], rel=1e-5)
+        assert row["amplitude_se_um"] == pytest.approx(tracked["amplitude_se_um"], rel=1e-5) > 0
+        trajectory, provenance = read_table(quick_run / f"results/trajectories/population/default/{cell}.parquet")
+        assert provenance["parameters"]["measured"]["cell"] == cell and len(trajectory) > 2
+    summary = pd.read_csv(quick_run / "results/tables/population_summary.csv").set_index("quantity")["value"]
+    assert summary["cells"] == 3 and summary["simulated"] == 2 and summary["not_simulated_bend_too_tight"] == 1
 
 
 def test_without_tex_all_builds_everything_but_the_pdf(quick_run, tmp_path):
@@ -324,8 +347,10 @@ def test_lint_reports_nothing():
 def test_a_users_own_video_is_analysed_end_to_end(quick_run):
     """A lossy Motion-JPEG AVI in a style the synthesiser does not use by default (finer
     pixels, 400 frames/s, dimmer and steeper illumination, short exposure), listed in the
-    config's ``videos`` table, comes out in results/tables/user_videos.csv."""
+    config's ``videos`` table, comes out in results/tables/user_videos.csv and is simulated as itself."""
     from dataclasses import replace
+
+    from leishsim.io import read_table
 
     from leishsim.video.synth import CellParameters, Imaging, beat_parameters, render_video
 
@@ -342,8 +367,8 @@ def test_a_users_own_video_is_analysed_end_to_end(quick_run):
     own = quick_run / "own.yaml"
     own.write_text(yaml.safe_dump({"videos": [{"name": "own_cell", "path": "data/own_cell.avi", "fps": 400.0,
                                                "um_per_px": 0.18, "condition": "wild type"}]}))
-    run = snakemake("results/tables/user_videos.csv", "--cores", "2", "--configfile", "config/quick.yaml",
-                    str(own), cwd=quick_run)
+    run = snakemake("results/tables/user_videos.csv", "results/population/user/own_cell.parquet", "--cores", "2",
+                    "--configfile", "config/quick.yaml", str(own), cwd=quick_run)
     assert run.returncode == 0, run.stderr[-4000:]
     table = pd.read_csv(quick_run / "results" / "tables" / "user_videos.csv")
     row = table.iloc[0]
@@ -351,6 +376,10 @@ def test_a_users_own_video_is_analysed_end_to_end(quick_run):
     truth = beat_parameters(cell)
     assert abs(row["frequency_hz"] / truth["frequency_hz"] - 1) < 0.01
     assert abs(row["wavelength_um"] / truth["wavelength_um"] - 1) < 0.05
+    # and the cell is simulated as itself (the study's mean cell bends within the mesh rule)
+    simulated = read_table(quick_run / "results" / "population" / "user" / "own_cell.parquet")[0].iloc[0]
+    assert simulated["source"] == "user" and simulated["status"] == "simulated"
+    assert simulated["frequency_hz"] == pytest.approx(row["frequency_hz"], rel=1e-5)
 
 
 def test_an_unreadable_user_video_stops_with_its_name(quick_run, tmp_path):

@@ -35,12 +35,14 @@ RESULTS_ALIGNMENT = "3. Results: beat-plane alignment and tip-first contact (§3
 RESULTS_NO_FORCE = "4. Results: swimming without a surface force (§3.4, Figs. 6, 7)"
 RESULTS_FORCE = "5. Results: repulsive surface forces (§3.5, Fig. 8, Movies 2-5)"
 APPENDIX_MORPHOLOGY = "6. Appendix C: effects of body morphology (Fig. C.1)"
+RESULTS_POPULATION = "7. Beyond the study: each tracked cell simulated as itself"
 
 # The video products (video.smk): the synthetic population's cells per imaging condition,
 # and the users' own videos from the config.
 USER_VIDEOS = {video["name"]: video for video in config["videos"]}
 SAMPLE_CELL = "results/tracking/default/cell_000"
 CONDITION_PATTERN = "|".join(config["video"]["conditions"])
+POPULATION_RUNS = config["population_runs"]
 
 
 def population(condition):
@@ -56,6 +58,15 @@ def video_batches(condition):
     cells = population(condition)
     size = config["video"]["cells_per_job"]
     return [cells[first:first + size] for first in range(0, len(cells), size)]
+
+
+def population_sample():
+    """(source, cell) of every cell simulated as itself (population.smk): the first
+    population_runs.cells of the default condition ("default"), then the user videos ("user")."""
+    cells = POPULATION_RUNS["cells"]
+    if cells > config["video"]["population"]:
+        raise ValueError(f"population_runs.cells = {cells} exceeds video.population = {config['video']['population']}")
+    return [("default", cell) for cell in population("default")[:cells]] + [("user", name) for name in USER_VIDEOS]
 
 
 def tracked(condition):

@@ -23,6 +23,7 @@ PAPER_TABLES = {
     "step_check": ("results/tables/long_time_step_check.csv", ["production"]),
     "near_contact": ("results/tables/near_contact_convergence.csv", ["mode", "theta_over_pi", "roll_over_pi", "gap", "rate"]),
     "roll_rates": ("results/trajectories/beat_plane_roll_rates.parquet", ["run", "theta_over_pi", "h"]),
+    "population": (rules.population_behaviour_table.output.summary, ["quantity"]),
 }
 PAPER_FIGURES = [
     rules.video_frames_figure.output[0],
@@ -36,6 +37,7 @@ PAPER_FIGURES = [
     rules.long_time_figure.output[0],
     rules.pusher_near_wall_figure.output[0],
     *expand(rules.sweep_figure.output[0], sweep=SWEEPS),
+    rules.population_behaviour_figure.output[0],
 ]
 
 
@@ -48,7 +50,7 @@ rule paper_values:
     params:
         names=list(PAPER_TABLES),
         row_keys=[keys for _, keys in PAPER_TABLES.values()],
-        config={"swimmer": config["swimmer"], "beat": config["beat"]},
+        config={"swimmer": config["swimmer"], "beat": config["beat"], "population_runs": POPULATION_RUNS},
     log:
         "results/logs/paper_values.log",
     conda:

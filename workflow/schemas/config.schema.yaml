@@ -6,7 +6,8 @@ description: >
   of L = 10 µm. Unknown keys are errors.
 type: object
 additionalProperties: false
-required: [swimmer, beat, free_swimming, drag_difference, phase_planes, long_time, sweeps, video, videos, validation, figures]
+required: [swimmer, beat, free_swimming, drag_difference, phase_planes, long_time, sweeps, video, videos,
+           population_runs, validation, figures]
 properties:
   swimmer:
     description: Geometry and surface mesh of the virtual promastigote (the cell frame of workflow/leishsim/README.md).
@@ -406,6 +407,53 @@ properties:
         fps: {type: number, exclusiveMinimum: 0, description: Frames per second.}
         um_per_px: {type: number, exclusiveMinimum: 0, description: Micrometres per pixel.}
         condition: {type: string, description: Free label carried into the results table.}
+  population_runs:
+    description: >
+      Each tracked cell simulated as itself (results/tables/population_behaviour.csv,
+      results/figures/population_behaviour.pdf): the first cells of the default-condition
+      population and every video of `videos`, each mapped to its own virtual promastigote
+      and making the same approach to the wall, one job per cell.
+    type: object
+    additionalProperties: false
+    required: [cells, approach, mesh]
+    properties:
+      cells:
+        description: >
+          How many cells of the default-condition population, from cell_000 on (the cells are
+          independent draws, so the first n are a simple random sample); at most video.population.
+        type: integer
+        minimum: 0
+      approach:
+        description: The same approach for every cell (a puller without a surface force, beat plane containing the wall normal).
+        type: object
+        additionalProperties: false
+        required: [theta_over_pi, start_gap, beats, steps_per_beat]
+        properties:
+          theta_over_pi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5,
+                          description: Start angle θ/π of the cell axis from the direction into the wall.}
+          start_gap: {type: number, exclusiveMinimum: 0,
+                      description: Height of the cell's lowest surface point at the start (10 µm).}
+          beats: {type: number, exclusiveMinimum: 0, description: Longest run, in the cell's own beat periods.}
+          steps_per_beat: {type: integer, minimum: 2, description: The largest step is T/steps_per_beat.}
+      mesh:
+        description: >
+          How a measured cell's flagellum is meshed and which cells are simulated
+          (leishsim.swimmer.mesh_rule.MeshRule); the fewest bands, the points per band, the cap
+          rings and the body's subdivisions are those of `swimmer`.
+        type: object
+        additionalProperties: false
+        properties:
+          band_length_per_bend_radius: {type: number, exclusiveMinimum: 0,
+                                        description: Band length over the beat's tightest bend radius 1/(A k²).}
+          min_bend_radius_per_flagellum_radius: {type: number, minimum: 1,
+                                                 description: Cells bending tighter than this many flagellum radii are not simulated.}
+          max_bands: {type: integer, minimum: 2, description: Cells needing more bands are not simulated.}
+          base_gaps:
+            description: Flagellar base gaps (10 µm) tried in turn until the flagellum clears the body over a beat.
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 1
+          clearance_phases: {type: integer, minimum: 1, description: Phases of the beat at which the clearance is checked.}
   validation:
     description: >
       Validation of the boundary element solver against exact solutions

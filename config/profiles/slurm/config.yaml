@@ -24,3 +24,6 @@ set-resources:
   near_contact_configuration:  # the finest flagellum mesh: about 5 GB, 8 min on 2 cores
     mem_mb: 8000
     runtime: 60
+  population_cell:     # a measured cell's own mesh, up to 120 bands: up to about 6 GB
+    mem_mb: 8000
+    runtime: 60

@@ -15,6 +15,14 @@
   (:meth:`leishsim.swimmer.beat.Beat.displacement`, Walker et al. 2019, eq. 6) shifted
   by a base offset d, x2 = A [sin(k x1 + φ) − sin φ] + d: d takes up the traced base's
   distance from the beat's axis; λ = 2π/k and A are the medians over the run.
+- Lengths: the flagellum and body lengths are the medians of the traced lengths over
+  the run's good frames.
+- Uncertainty of each parameter (``<parameter>_se``, its units): for λ, A and the two
+  lengths the standard error of the run's median estimated from whole beats, SD of the
+  per-beat medians / √(beats) (:func:`per_beat_standard_error`; frames within a beat are
+  correlated, beats are nearly independent); for the frequency |f₁ − f₂|/2 of the
+  dominant frequencies f₁, f₂ of the run's two halves, the standard error of their mean,
+  which bounds that of the whole run's estimate from above.
 
 The spectrum and the fits are kept in the BeatAnalysis and stored by the tracking job as
 tables (:func:`tracking_tables`), so the figures show the data the parameters came from.
@@ -63,13 +71,20 @@ class BeatAnalysis:
     run_length: int
     fit_rms_um: float
     spectral_prominence: float
+    frequency_se_hz: float
+    wavelength_se_um: float
+    amplitude_se_um: float
+    flagellum_length_se_um: float
+    body_length_se_um: float
     spectrum: tuple
     fitted: np.ndarray
     waveforms: list
     fits: np.ndarray
 
     PARAMETERS = ("frequency_hz", "wavelength_um", "amplitude_um", "flagellum_length_um", "body_length_um",
-                  "good_fraction", "run_start", "run_length", "fit_rms_um", "spectral_prominence")
+                  "good_fraction", "run_start", "run_length", "fit_rms_um", "spectral_prominence",
+                  "frequency_se_hz", "wavelength_se_um", "amplitude_se_um", "flagellum_length_se_um",
+                  "body_length_se_um")
 
     def parameters(self):
         """The scalar results as a dict (for tables)."""
@@ -139,17 +154,39 @@ def analyse_traces(traces, fps, *, start=0, good_fraction=1.0, tolerance=LENGTH_
     x2 = np.column_stack([np.interp(np.arange(len(traces)), times, x2_good[:, j]) for j in range(shortest)])
     arclengths = ARCLENGTH_STEP_UM * np.arange(shortest)
     frequency, frequencies, power, prominence = dominant_frequency(x2, fps)
+    half = len(traces) // 2
+    halves = [dominant_frequency(part, fps)[0] for part in (x2[:half], x2[half:])]
     fits = np.array([fit_sine(t.waveform[:, 0], t.waveform[:, 1]) for t in usable])
+    per_frame = {"wavelength_um": 2 * np.pi / fits[:, 1], "amplitude_um": np.abs(fits[:, 0]),
+                 "flagellum_length_um": np.array([t.flagellum_length for t in usable]),
+                 "body_length_um": np.array([t.body_length for t in usable])}
+    frames_per_beat = fps / frequency
     return BeatAnalysis(
         frequency_hz=frequency,
-        wavelength_um=float(np.median(2 * np.pi / fits[:, 1])),
-        amplitude_um=float(np.median(np.abs(fits[:, 0]))),
-        flagellum_length_um=float(np.median([t.flagellum_length for t in usable])),
-        body_length_um=float(np.median([t.body_length for t in usable])),
+        **{name: float(np.median(values)) for name, values in per_frame.items()},
         good_fraction=float(good_fraction), run_start=int(start), run_length=len(traces),
         fit_rms_um=float(np.median(fits[:, 4])), spectral_prominence=prominence,
+        frequency_se_hz=0.5 * abs(halves[0] - halves[1]),
+        **{name.replace("_um", "_se_um"): per_beat_standard_error(values, times, frames_per_beat)
+           for name, values in per_frame.items()},
         spectrum=(frequencies, arclengths, power), fitted=good, waveforms=[t.waveform for t in usable], fits=fits,
     )
+
+
+def per_beat_standard_error(values, frames, frames_per_beat):
+    """Standard error of the median of a per-frame quantity over a run, from whole beats.
+
+    ``values`` (n,) at ``frames`` (n,) (frame numbers, increasing); the frames are cut into
+    beats of ``frames_per_beat`` frames from the first, the median taken within each beat
+    that has at least half its frames, and the result is SD(ddof 1) of those medians / √beats.
+    NaN with fewer than two such beats.
+    """
+    beats = np.floor((np.asarray(frames) - frames[0]) / frames_per_beat).astype(int)
+    medians = [np.median(values[beats == beat]) for beat in np.unique(beats)
+               if np.count_nonzero(beats == beat) >= 0.5 * frames_per_beat]
+    if len(medians) < 2:
+        return float("nan")
+    return float(np.std(medians, ddof=1) / np.sqrt(len(medians)))
 
 
 def dominant_frequency(series, fps):

@@ -1,0 +1,90 @@
+"""Each tracked cell as itself: the standard start, the rows of cells simulated and refused,
+and the population's summary."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from leishsim.analysis.population import (NOT_SIMULATED, POPULATION_COLUMNS, StandardApproach, population_row,
+                                          population_summary, population_table)
+from leishsim.dynamics.velocity import lab_mesh, minimum_gap
+from leishsim.swimmer.frames import rolled_orientation
+from leishsim.swimmer.measured import MeasuredCell
+from leishsim.swimmer.mesh_rule import MeshRule, measured_promastigote
+from leishsim.video.population import PAPER_DISTRIBUTIONS
+
+#: a coarse mesh for tests: the study's mean cell on 12 bands, the body of 80 triangles
+COARSE = MeshRule(band_length_per_bend_radius=5.0, min_bands=6, body_subdivisions=1)
+
+#: the mean cell of the study's Fig. 4a (N = 126 tracked cells)
+STUDY_MEAN_CELL = MeasuredCell(**{name: distribution.mean for name, distribution in PAPER_DISTRIBUTIONS.items()})
+
+
+def _beat_row(cell="cell_000", status="analysed", **changes):
+    values = {"frequency_hz": 31.4, "wavelength_um": 4.21, "amplitude_um": 1.77, "flagellum_length_um": 14.9,
+              "body_length_um": 9.81, "frequency_se_hz": 0.05, "amplitude_se_um": 0.02}
+    return {"cell": cell, "status": status, **values, **changes}
+
+
+def test_the_start_puts_the_lowest_point_at_the_start_gap():
+    approach = StandardApproach(theta_over_pi=0.35, start_gap=0.5)
+    swimmer = measured_promastigote(STUDY_MEAN_CELL, COARSE)
+    run = approach.run_spec(swimmer)
+    placed = lab_mesh(swimmer, 0.0, np.array([run.h, 0.0, 0.0]), rolled_orientation(run.theta, 0.0))
+    assert minimum_gap(placed) == pytest.approx(0.5, abs=1e-12)
+    assert (run.mode, run.theta_over_pi, run.wall_force, run.roll_over_pi) == ("puller", 0.35, 0.0, 0.0)
+
+
+def test_an_approach_that_heads_away_from_the_wall_is_refused():
+    with pytest.raises(ValueError, match=r"theta_over_pi must be in \(0, 0.5\)"):
+        StandardApproach(theta_over_pi=0.6)
+
+
+def test_cells_that_did_not_track_or_bend_too_tightly_get_a_row_that_says_why():
+    approach = StandardApproach()
+    failed = _beat_row("cell_001", status="not analysed: the longest run has 12 frames",
+                       **{name: math.nan for name in ("frequency_hz", "wavelength_um", "amplitude_um")})
+    trajectory, row = population_row("default", failed, approach, COARSE)
+    assert trajectory is None and row["outcome"] == NOT_SIMULATED
+    assert row["status"] == "not simulated: not analysed: the longest run has 12 frames"
+    trajectory, row = population_row("user", _beat_row("mine", amplitude_um=3.0, wavelength_um=2.6), approach, COARSE)
+    assert trajectory is None and row["status"].startswith("not simulated: the beat bends the flagellum")
+    assert row["source"] == "user" and row["amplitude_um"] == 3.0 and row["bend_radius_um"] < 0.15
+
+
+def test_a_simulated_cell_reports_its_run_in_seconds_and_beats():
+    approach = StandardApproach(start_gap=0.02, beats=3.0, steps_per_beat=8)
+    trajectory, row = population_row("default", _beat_row(), approach, COARSE)
+    assert row["status"] == "simulated" and row["flagellum_bands"] == COARSE.bands(STUDY_MEAN_CELL)
+    assert row["flagellum_base_gap_um"] == pytest.approx(0.2)
+    duration = trajectory["t"].iloc[-1] - trajectory["t"].iloc[0]
+    assert row["beats_simulated"] == pytest.approx(duration * 3.14)
+    # 0.2 µm from the wall, the tip touches within half a beat
+    assert row["outcome"] == "contact" and row["contact_part"] == "flagellum"
+    assert row["time_to_contact_s"] == pytest.approx(duration * 0.1)
+    assert row["time_to_contact_beats"] == pytest.approx(row["beats_simulated"]) and row["beats_simulated"] < 1.0
+    assert 0.0 < row["contact_theta_over_pi"] < 0.5
+    assert row["frequency_se_hz"] == 0.05 and math.isnan(row["wavelength_se_um"])
+    assert list(population_table([row]).columns) == list(POPULATION_COLUMNS)
+
+
+def test_the_summary_counts_every_cell_once():
+    rows = []
+    for index, (status, outcome, time) in enumerate([
+            ("simulated", "contact", 0.5), ("simulated", "contact", 1.5), ("simulated", "deflected", math.nan),
+            ("not simulated: the beat bends the flagellum to …", NOT_SIMULATED, math.nan),
+            ("not simulated: not analysed: too few frames", NOT_SIMULATED, math.nan)]):
+        row = {column: math.nan for column in POPULATION_COLUMNS}
+        row.update(cell=f"cell_{index:03d}", status=status, outcome=outcome, time_to_contact_s=time,
+                   time_to_contact_beats=10 * time, contact_part="flagellum" if outcome == "contact" else "",
+                   contact_theta_over_pi=0.3)
+        rows.append(row)
+    summary = population_summary(pd.DataFrame(rows)).set_index("quantity")["value"]
+    assert summary["cells"] == 5 and summary["simulated"] == 3
+    assert (summary["contact"], summary["deflected"], summary["not_simulated"]) == (2, 1, 2)
+    assert summary["not_simulated_bend_too_tight"] == 1 and summary["not_simulated_not_analysed"] == 1
+    assert summary["contact_fraction"] == pytest.approx(2 / 3)
+    assert summary["median_time_to_contact_s"] == 1.0 and summary["largest_time_to_contact_beats"] == 15.0
+    assert summary["flagellum_contacts"] == 2
