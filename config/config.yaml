@@ -206,7 +206,7 @@ videos: []
 # first `cells` of the default-condition population and every video above, each from the
 # same tip-first start a given gap from the wall, without a surface force.
 population_runs:
-  cells: 36  # about 19 minutes of the paper's run on 2 cores (README)
+  cells: 32  # about 18 minutes of the paper's run on 2 cores (README)
   approach: {theta_over_pi: 0.35, start_gap: 0.5, beats: 60, steps_per_beat: 20}
   mesh:
     band_length_per_bend_radius: 0.75

@@ -11,7 +11,8 @@ bands, set the error, and the differences stop shrinking regularly.) Cells:
 - the rule's limit, bend radius 1.5 flagellum radii (λ 3.5 µm, A 1.38 µm);
 - beyond it, 1.33 radii (A 1.55 µm), which the rule refuses.
 
-Run: python tests/benchmarks/measured_mesh.py  (about 15 minutes on one core)
+Run: python tests/benchmarks/measured_mesh.py  (about 8 minutes on one core, 9 GB at the
+finest mesh)
 """
 
 import time

@@ -79,7 +79,7 @@ def test_the_summary_counts_every_cell_once():
         row = {column: math.nan for column in POPULATION_COLUMNS}
         row.update(cell=f"cell_{index:03d}", status=status, outcome=outcome, time_to_contact_s=time,
                    time_to_contact_beats=10 * time, contact_part="flagellum" if outcome == "contact" else "",
-                   contact_theta_over_pi=0.3)
+                   contact_distance_from_tip_um=4.0 * index, contact_theta_over_pi=0.3)
         rows.append(row)
     summary = population_summary(pd.DataFrame(rows)).set_index("quantity")["value"]
     assert summary["cells"] == 5 and summary["simulated"] == 3
@@ -87,4 +87,4 @@ def test_the_summary_counts_every_cell_once():
     assert summary["not_simulated_bend_too_tight"] == 1 and summary["not_simulated_not_analysed"] == 1
     assert summary["contact_fraction"] == pytest.approx(2 / 3)
     assert summary["median_time_to_contact_s"] == 1.0 and summary["largest_time_to_contact_beats"] == 15.0
-    assert summary["flagellum_contacts"] == 2
+    assert summary["flagellum_contacts"] == 2 and summary["tip_contacts"] == 1  # at 0 and 4 µm from the tip

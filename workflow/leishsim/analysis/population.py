@@ -1,13 +1,15 @@
 """Each tracked cell's own boundary behaviour: the standard approach to the wall, its
 outcome, and the population table.
 
-Every cell of a sample (:mod:`leishsim.swimmer.measured` maps its measured beat and
-shape to its own virtual promastigote) makes the same approach (:class:`StandardApproach`):
+Every cell of a sample (:mod:`leishsim.swimmer.measured` and
+:mod:`leishsim.swimmer.mesh_rule` map its measured beat and shape to its own virtual
+promastigote) makes the same approach (:class:`StandardApproach`):
 a puller without a surface force, its axis at θ₀ from the direction into the wall and its
 beat plane containing the wall normal (ψ = 0), started at the beat phase 0 with its lowest
 surface point ``start_gap`` above the wall. The start is set by the gap, not by the
 height of the flagellar base, because the cells differ in length: at the study's start
-(θ₀ = 0.35π, h = 1.4) a 25 µm flagellum starts 3 µm from the wall and a 7 µm one 11 µm.
+(θ₀ = 0.35π, h = 1.4) a straight 25 µm flagellum would reach to 3 µm from the wall, a 7 µm
+one to 11 µm.
 The run lasts at most ``beats`` beats and ends at contact; its outcome is that of
 :func:`~leishsim.analysis.long_time.classify` (contact, deflected, undetermined; a run
 without a force does not settle).
@@ -40,6 +42,9 @@ POPULATION_COLUMNS = ("source", "cell", "status", *PARAMETERS, *(standard_error_
                       "contact_part", "contact_distance_from_tip_um", "final_theta_over_pi", "final_h", "min_gap")
 #: the outcome of a cell that was not simulated
 NOT_SIMULATED = "not simulated"
+#: a contact this close to the flagellar tip (µm, a few flagellum widths) is a tip-first contact;
+#: the others are made by a crest of the beat, microns from the tip
+TIP_CONTACT_UM = 1.0
 
 
 @dataclass(frozen=True)
@@ -147,8 +152,8 @@ def population_summary(table):
     Counts: cells, simulated, each outcome (:func:`outcome_counts`) and each reason of
     :data:`NOT_SIMULATED_REASONS` (``not_simulated_<key>``); the fraction of simulated cells
     that touch; over the cells that touch, the median, least and largest time to contact
-    (s and beats), the median θ/π at contact and distance of the contact from the tip (µm),
-    and how many touch with the flagellum.
+    (s and beats) and the median θ/π at contact; how many touch with the flagellum, and how
+    many of those within :data:`TIP_CONTACT_UM` of its tip (``tip_contact_um``).
     """
     simulated = table[table["status"] == "simulated"]
     touching = simulated[simulated["outcome"] == "contact"]
@@ -162,6 +167,8 @@ def population_summary(table):
         values.update({f"median_{column}": times.median(), f"least_{column}": times.min(),
                        f"largest_{column}": times.max()})
     values["median_contact_theta_over_pi"] = touching["contact_theta_over_pi"].median()
-    values["median_contact_distance_from_tip_um"] = touching["contact_distance_from_tip_um"].median()
-    values["flagellum_contacts"] = int((touching["contact_part"] == "flagellum").sum())
+    flagellum = touching[touching["contact_part"] == "flagellum"]
+    values["flagellum_contacts"] = len(flagellum)
+    values["tip_contacts"] = int((flagellum["contact_distance_from_tip_um"] <= TIP_CONTACT_UM).sum())
+    values["tip_contact_um"] = TIP_CONTACT_UM
     return pd.DataFrame({"quantity": list(values), "value": [float(value) for value in values.values()]})
