@@ -141,7 +141,8 @@ def test_population_table_has_a_row_per_sampled_cell_with_its_outcome_or_reason(
     for cell, row in simulated.iterrows():
         tracked = read_table(quick_run / f"results/tracking/default/{cell}_beat.parquet")[0].iloc[0]
         assert row["amplitude_um"] == pytest.approx(tracked["amplitude_um"], rel=1e-5)
-        assert row["amplitude_se_um"] == pytest.approx(tracked["amplitude_se_um"], rel=1e-5) > 0
+        assert row["amplitude_se_um"] == pytest.approx(tracked["amplitude_se_um"], rel=1e-5)
+        assert row["amplitude_se_um"] > 0
         trajectory, provenance = read_table(quick_run / f"results/trajectories/population/default/{cell}.parquet")
         assert provenance["parameters"]["measured"]["cell"] == cell and len(trajectory) > 2
     summary = pd.read_csv(quick_run / "results/tables/population_summary.csv").set_index("quantity")["value"]
@@ -378,8 +379,9 @@ def test_a_users_own_video_is_analysed_end_to_end(quick_run):
     assert abs(row["wavelength_um"] / truth["wavelength_um"] - 1) < 0.05
     # and the cell is simulated as itself (the study's mean cell bends within the mesh rule)
     simulated = read_table(quick_run / "results" / "population" / "user" / "own_cell.parquet")[0].iloc[0]
+    tracked = read_table(quick_run / "results" / "tracking" / "user" / "own_cell_beat.parquet")[0].iloc[0]
     assert simulated["source"] == "user" and simulated["status"] == "simulated"
-    assert simulated["frequency_hz"] == pytest.approx(row["frequency_hz"], rel=1e-5)
+    assert simulated["frequency_hz"] == tracked["frequency_hz"]
 
 
 def test_an_unreadable_user_video_stops_with_its_name(quick_run, tmp_path):
