@@ -10,6 +10,8 @@ from leishsim.swimmer.beat import Beat
 from leishsim.video.analysis import (
     FIT_PARAMETERS,
     TABLE_ORDER,
+    TrackingFailure,
+    analyse_video,
     analyse_traces,
     dominant_frequency,
     fit_sine,
@@ -37,6 +39,19 @@ def test_unreadable_empty_and_short_videos_are_refused_by_name(tmp_path):
     write_avi(tmp_path / "short.avi", np.zeros((3, 16, 16), np.uint8), fps=200)
     with pytest.raises(VideoError, match="short.avi: the video has 3 frames, fewer than the 64"):
         read_video(tmp_path / "short.avi", min_frames=64)
+
+
+def test_a_video_without_a_cell_is_not_analysed_and_says_why(tmp_path):
+    # readable videos of an empty field: a tracking outcome (TrackingFailure) naming the
+    # file, not a crash; with no darkness at all, not even the flagellum's blur is measurable
+    write_avi(tmp_path / "blank.avi", np.full((64, 64, 64), 170, np.uint8), fps=200)
+    with pytest.raises(TrackingFailure, match="blank.avi: no frame shows a cell body with a flagellum beside it"):
+        analyse_video(tmp_path / "blank.avi", fps=200, um_per_px=0.25)
+    rng = np.random.default_rng(1)
+    noise = np.clip(170 + 3 * rng.standard_normal((64, 64, 64)), 0, 255).astype(np.uint8)
+    write_avi(tmp_path / "noise.avi", noise, fps=200)
+    with pytest.raises(TrackingFailure, match="noise.avi: the longest run of tracked frames"):
+        analyse_video(tmp_path / "noise.avi", fps=200, um_per_px=0.25)
 
 
 def test_a_16_bit_tiff_stack_is_read_frame_exactly(tmp_path):

@@ -17,6 +17,9 @@
   distance from the beat's axis; λ = 2π/k and A are the medians over the run.
 - Lengths: the flagellum and body lengths are the medians of the traced lengths over
   the run's good frames.
+- Blur: unless the settings fix it, the flagellum's image width σ_l (µm) is measured once
+  per video by scale selection (:func:`leishsim.video.track.line_scale_um`) and every frame
+  is traced at it; it is reported as ``flagellum_blur_um``.
 - Uncertainty of each parameter (``<parameter>_se``, its units): for λ, A and the two
   lengths the standard error of the run's median estimated from whole beats, SD of the
   per-beat medians / √(beats) (:func:`per_beat_standard_error`; frames within a beat are
@@ -28,14 +31,14 @@ The spectrum and the fits are kept in the BeatAnalysis and stored by the trackin
 tables (:func:`tracking_tables`), so the figures show the data the parameters came from.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar
 
 from leishsim.video.io import read_video
-from leishsim.video.track import ARCLENGTH_STEP_UM, TrackingSettings, track_frame
+from leishsim.video.track import ARCLENGTH_STEP_UM, TrackingSettings, line_scale_um, track_frame
 
 MIN_FRAMES = 64
 #: a frame whose traced flagellum or body length is this far from the median is bad: the
@@ -76,6 +79,7 @@ class BeatAnalysis:
     amplitude_se_um: float
     flagellum_length_se_um: float
     body_length_se_um: float
+    flagellum_blur_um: float
     spectrum: tuple
     fitted: np.ndarray
     waveforms: list
@@ -84,7 +88,7 @@ class BeatAnalysis:
     PARAMETERS = ("frequency_hz", "wavelength_um", "amplitude_um", "flagellum_length_um", "body_length_um",
                   "good_fraction", "run_start", "run_length", "fit_rms_um", "spectral_prominence",
                   "frequency_se_hz", "wavelength_se_um", "amplitude_se_um", "flagellum_length_se_um",
-                  "body_length_se_um")
+                  "body_length_se_um", "flagellum_blur_um")
 
     def parameters(self):
         """The scalar results as a dict (for tables)."""
@@ -104,13 +108,19 @@ def analyse_video(path, *, fps, um_per_px, settings=TrackingSettings(), min_fram
     and ValueError naming the file if fewer than ``min_frames`` consecutive frames track.
     """
     frames = read_video(path, min_frames=min_frames)
+    if settings.ridge_scale_um is None:
+        try:
+            settings = replace(settings, ridge_scale_um=line_scale_um(frames, um_per_px, settings))
+        except ValueError as error:
+            raise TrackingFailure(f"{path}: {error}") from None
     traces = [track_frame(frame, um_per_px, settings) for frame in frames]
     start, length = longest_good_run(traces, length_tolerance)
     if length < min_frames:
         raise TrackingFailure(f"{path}: the longest run of tracked frames has {length} frames, "
                               f"fewer than {min_frames}")
     return analyse_traces(traces[start:start + length], fps, start=start, tolerance=length_tolerance,
-                          good_fraction=float(good_frames(traces, length_tolerance).mean()))
+                          good_fraction=float(good_frames(traces, length_tolerance).mean()),
+                          blur_um=settings.ridge_scale_um)
 
 
 class TrackingFailure(ValueError):
@@ -142,10 +152,10 @@ def longest_good_run(traces, tolerance, max_gap=MAX_GAP):
     return int(good[starts[best]]), int(lengths[best])
 
 
-def analyse_traces(traces, fps, *, start=0, good_fraction=1.0, tolerance=LENGTH_TOLERANCE):
+def analyse_traces(traces, fps, *, start=0, good_fraction=1.0, tolerance=LENGTH_TOLERANCE, blur_um=np.nan):
     """Beat parameters from a run of frames (list of FrameTrace) whose bad frames are
     isolated: their waveform is interpolated in time for the spectrum and left out of
-    the fits and lengths."""
+    the fits and lengths. ``blur_um``: the ridge scale the frames were traced at, reported."""
     good = good_frames(traces, tolerance)
     usable = [t for t, g in zip(traces, good) if g]
     shortest = min(len(t.waveform) for t in usable)
@@ -169,6 +179,7 @@ def analyse_traces(traces, fps, *, start=0, good_fraction=1.0, tolerance=LENGTH_
         frequency_se_hz=0.5 * abs(halves[0] - halves[1]),
         **{name.replace("_um", "_se_um"): per_beat_standard_error(values, times, frames_per_beat)
            for name, values in per_frame.items()},
+        flagellum_blur_um=float(blur_um),
         spectrum=(frequencies, arclengths, power), fitted=good, waveforms=[t.waveform for t in usable], fits=fits,
     )
 

@@ -5,22 +5,32 @@ Per frame (after Walker & Wheeler's ImageJ pipeline, made sub-pixel):
 1. darkness d = max(0, (b − I)/b) against a background b = a wide median of the frame,
    which removes the illumination gradient and keeps cells dark, halos at zero;
 2. body: the largest dark blob of the smoothed darkness above half its robust maximum,
-   opened with a disc wider than the flagellum; centroid and length from its moments
-   (length = 4√λ_max of the pixel covariance, exact for a filled ellipse);
+   opened with a disc wider than the flagellum (but small enough to enter the body's
+   pointed ends); centroid and length from its moments (length = 4√λ_max of the pixel
+   covariance, exact for a filled ellipse);
 3. flagellum: ridge strength −λ_min of the scale-normalised Hessian of d at the
-   flagellum's scale, outside the body, hysteresis-thresholded (seeds above a high
-   threshold grown through a low one), the component that touches the body, thinned
-   (Zhang & Suen 1984) and ordered along the longest geodesic path from the body;
-4. the path refined to sub-pixel centres across its normal,
-   joined to the base (the body's anterior pole on its long axis), interpolated by a
-   cubic spline and resampled at equal arclength;
+   flagellum's scale σ_l (the blur of its image, measured by scale selection unless
+   fixed, so that defocused cells are traced at their own width), outside the body,
+   hysteresis-thresholded (seeds above a high threshold grown through a low one), the
+   component that touches the body, thinned (Zhang & Suen 1984) and ordered along the
+   longest geodesic path from the body;
+4. the path moved across to the ridge of d smoothed by σ_l (sub-pixel), its tip followed
+   to the half-level of the line's blurred end (:func:`_follow_tip`), its bends moved
+   out by the inward shift blurring gives them (:func:`_unblur`), joined to the base
+   (the body's anterior pole on its long axis), interpolated by a cubic spline and
+   resampled at equal arclength;
 5. the cell frame: origin at the base, x1 from the body centroid to the base.
+
+The biases these steps remove, and those left, are measured by
+``tests/benchmarks/tracking_bias.py`` on the paper's synthetic populations and on videos of
+an independent renderer (``tests/reference_microscope.py``).
 
 Coordinates: image x = column, y = row; lengths in µm via ``um_per_px``.
 """
 
+import math
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
@@ -33,12 +43,17 @@ ARCLENGTH_STEP_UM = 0.25
 
 @dataclass(frozen=True)
 class TrackingSettings:
-    """Image-processing scales; lengths in µm so they follow the magnification."""
+    """Image-processing scales; lengths in µm so they follow the magnification.
+
+    ``ridge_scale_um`` None (the default): the flagellum's blur σ_l, measured per video by
+    :func:`line_scale_um` (per frame when :func:`track_frame` is called alone); the path's
+    profile is smoothed by it as well, so bends are unblurred with σ = √2 σ_l.
+    """
 
     background_window_um: float = 12.0
-    body_smoothing_um: float = 0.5
-    body_opening_um: float = 1.2
-    ridge_scale_um: float = 0.15
+    body_smoothing_um: float = 0.15
+    body_opening_um: float = 0.4
+    ridge_scale_um: float | None = None  # None: the flagellum's own blur, measured (line_scale_um)
     high_threshold: float = 0.35  # of the strongest ridge response outside the body
     low_threshold: float = 0.12
     body_margin_um: float = 0.6
@@ -68,6 +83,11 @@ def track_frame(frame, um_per_px, settings=TrackingSettings()):
     body = _body_mask(darkness, settings.body_smoothing_um * px, settings.body_opening_um * px)
     if body is None:
         return FrameTrace(False)
+    if settings.ridge_scale_um is None:
+        scale = _line_scale_px(darkness, body, settings, px)
+        if scale is None:
+            return FrameTrace(False)
+        settings = replace(settings, ridge_scale_um=scale * um_per_px)
     ys, xs = np.nonzero(body)
     centroid = np.array([xs.mean(), ys.mean()])
     variances, axes = np.linalg.eigh(np.cov(np.vstack([xs, ys])))
@@ -85,9 +105,11 @@ def track_frame(frame, um_per_px, settings=TrackingSettings()):
     path = _longest_path_from(skeleton, near_body)
     if path is None or len(path) < 6:
         return FrameTrace(False, centroid * um_per_px, body_length=body_length * um_per_px)
-    profile = cv2.GaussianBlur(darkness, (0, 0), settings.ridge_scale_um * px)
-    path = path.astype(float)
-    path = _refine_along(path, profile, _normals(path))
+    scale = settings.ridge_scale_um * px
+    profile = cv2.GaussianBlur(darkness, (0, 0), scale)
+    path = _ridge_centres(path.astype(float), profile)
+    path = _follow_tip(path, profile, 3.0 * math.sqrt(2.0) * scale + 1.0)
+    path = _unblur(path, math.sqrt(2.0) * scale)
     # the base is the body's anterior pole: the end of its long axis on the flagellum's side
     axis = axes[:, -1] * np.sign((path[0] - centroid) @ axes[:, -1])
     base = centroid + 0.5 * body_length * axis
@@ -100,6 +122,48 @@ def track_frame(frame, um_per_px, settings=TrackingSettings()):
     waveform = np.column_stack([relative @ e1, relative @ e2]) * um_per_px
     return FrameTrace(True, centroid * um_per_px, points[0] * um_per_px, body_length * um_per_px,
                       length * um_per_px, points * um_per_px, waveform)
+
+
+#: the scales (µm) searched for the flagellum's blur
+LINE_SCALES_UM = np.arange(0.08, 0.6001, 0.01)
+#: pixels of the strongest ridge response averaged in the scale selection: about a
+#: flagellum's length at the population's 0.25 µm/px, far more than noise peaks
+_SCALE_SELECTION_PIXELS = 60
+
+
+def line_scale_um(frames, um_per_px, settings=TrackingSettings(), samples=16):
+    """The flagellum's blur σ_l (µm): the median over ``samples`` frames spread through the
+    video (uint8 (n, h, w)) of the per-frame scale selection (:func:`_line_scale_px`)."""
+    px = 1.0 / um_per_px
+    scales = []
+    for frame in frames[np.linspace(0, len(frames) - 1, min(samples, len(frames))).astype(int)]:
+        darkness = _darkness(frame, settings.background_window_um * px)
+        body = _body_mask(darkness, settings.body_smoothing_um * px, settings.body_opening_um * px)
+        scale = None if body is None else _line_scale_px(darkness, body, settings, px)
+        if scale is not None:
+            scales.append(scale)
+    if not scales:
+        raise ValueError("no frame shows a cell body with a flagellum beside it, so the flagellum's "
+                         "blur cannot be measured")
+    return float(np.median(scales)) * um_per_px
+
+
+def _line_scale_px(darkness, body, settings, px):
+    """Scale selection (Lindeberg 1998): the σ (px) at which the γ-normalised ridge
+    strength σ^(3/2) |λ_min| of the darkness, averaged over its strongest pixels outside
+    the body, is largest. For a line of Gaussian profile of width σ_l it peaks at
+    σ = σ_l, so the ridge detector and the crest model follow the blur of each video.
+    None if too little of the frame lies outside the body."""
+    near_body = cv2.dilate(body.astype(np.uint8), _disc(max(1, int(round(settings.body_margin_um * px))) + 2))
+    outside = ~near_body.astype(bool)
+    if np.count_nonzero(outside) < _SCALE_SELECTION_PIXELS:
+        return None
+    scales = LINE_SCALES_UM * px
+    responses = []
+    for scale in scales:
+        strength = _ridge_strength(darkness, scale)[outside] * scale**-0.5
+        responses.append(np.partition(strength, -_SCALE_SELECTION_PIXELS)[-_SCALE_SELECTION_PIXELS:].mean())
+    return float(scales[int(np.argmax(responses))])
 
 
 def _disc(radius):
@@ -245,13 +309,122 @@ def _normals(points):
 def _refine_along(points, image, directions):
     """Move each point (k, 2) along its unit direction (k, 2) to the sub-pixel maximum of
     ``image``: the vertex of the parabola through the image at −1, 0, +1 px (at most ½ px)."""
-    left, centre, right = [
-        cv2.remap(image, (points[:, 0] + o * directions[:, 0]).astype(np.float32)[None],
-                  (points[:, 1] + o * directions[:, 1]).astype(np.float32)[None], cv2.INTER_LINEAR)[0]
-        for o in (-1.0, 0.0, 1.0)]
+    left, centre, right = [_sample(image, points + o * directions) for o in (-1.0, 0.0, 1.0)]
+    return points + _parabola_vertex(left, centre, right)[:, None] * directions
+
+
+def _sample(image, points):
+    """Bilinear samples of ``image`` at points (k, 2) px, (k,)."""
+    return cv2.remap(image, points[:, 0].astype(np.float32)[None], points[:, 1].astype(np.float32)[None],
+                     cv2.INTER_LINEAR)[0]
+
+
+def _parabola_vertex(left, centre, right):
+    """Offset (…) in [−½, ½] of the vertex of the parabola through (−1, left), (0, centre),
+    (1, right); 0 where it is not a maximum."""
     curvature = left - 2 * centre + right
     offset = np.where(curvature < 0, 0.5 * (left - right) / np.where(curvature < 0, curvature, -1.0), 0.0)
-    return points + np.clip(offset, -0.5, 0.5)[:, None] * directions
+    return np.clip(offset, -0.5, 0.5)
+
+
+def _ridge_centres(points, profile, sweeps=3):
+    """The skeleton's points (k, 2) moved across the path to the maxima of ``profile``:
+    parabola steps along the normals of the current curve, repeated ``sweeps`` times so
+    that each point converges to the maximum rather than one step towards it."""
+    for _ in range(sweeps):
+        points = _refine_along(points, profile, _normals(points))
+    return points
+
+
+#: the tip is followed in steps of this many px, refined across at each
+_TIP_STEP_PX = 0.5
+#: the line's darkness near the tip is the median of the profile over this many px of path
+_TIP_REFERENCE_PX = 6.0
+
+
+def _follow_tip(points, profile, side_px, max_steps=40):
+    """The path (k, 2) px trimmed or extended at its tip to where ``profile`` falls halfway
+    from the line's darkness just before the tip to the background beside it.
+
+    The profile along a line's blurred end is b + c Φ((L − x)/σ) for a line of darkness c
+    on a background b ending at x = L, so this half-level lies at the end whatever the
+    blur; the faint, motion-blurred tip is lost to the ridge thresholds before that. The
+    background is the median of the profile ``side_px`` to either side of the path's last
+    stretch: not zero, as the darkness is clipped at zero and its noise so biased upwards.
+    Points past the half-level are dropped; then the path is continued along its
+    tangent, each step re-centred across, until the profile falls below it, the end
+    placed between the last two steps by linear interpolation.
+    """
+    values = _sample(profile, points)
+    keep = len(points)
+    # the line's level is taken before the tip: re-taken after each trim of a path that overshot
+    for _ in range(3):
+        tail = points[:keep]
+        arclength = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(tail, axis=0), axis=1))])
+        near_tip = arclength >= arclength[-1] - _TIP_REFERENCE_PX
+        normals = _normals(tail)[near_tip]
+        beside = np.concatenate([_sample(profile, tail[near_tip] + sign * side_px * normals) for sign in (-1, 1)])
+        half = 0.5 * (np.median(values[:keep][near_tip]) + np.median(beside))
+        while keep > 3 and values[keep - 1] < half:
+            keep -= 1
+    points = list(points[:keep])
+    value = values[keep - 1]
+    for _ in range(max_steps):
+        tangent = points[-1] - points[-3]
+        tangent /= max(np.linalg.norm(tangent), 1e-12)
+        candidate = points[-1] + _TIP_STEP_PX * tangent
+        normal = np.array([[-tangent[1], tangent[0]]])
+        candidate = _refine_along(candidate[None], profile, normal)[0]
+        next_value = _sample(profile, candidate[None])[0]
+        if next_value < half:
+            fraction = (value - half) / max(value - next_value, 1e-12)
+            points.append(points[-1] + fraction * (candidate - points[-1]))
+            break
+        points.append(candidate)
+        value = next_value
+    return np.array(points)
+
+
+def _unblur(points, sigma_px, iterations=3):
+    """The curve (k, 2) px whose blurred image has its ridge at ``points``.
+
+    A curved line blurred by a Gaussian of σ has its darkness ridge inside the bend, by
+    ≈ σ²κ/2 for curvature κ and more at bends of radius ≲ 2σ: the tracked crests are too
+    low. The line is modelled as a chain of Gaussians of σ = ``sigma_px`` (its own image
+    width and the profile's smoothing together), M(x) = Σ_j Δs_j exp(−|x − c_j|²/2σ²)
+    over points c_j of the curve, and the fixed point c = p − δ(c) n is iterated, δ(c) the
+    offset of M's ridge from c along the normals n of the tracked points p. A plain
+    fixed-point step, not a Newton one: near a bend of radius ≈ σ the ridge moves several
+    times faster than the line, and a step that followed it would amplify the tracked
+    points' noise as much (on the low-SNR videos it lengthened the flagellum by 3 %). So
+    the correction is exact to 0.03 px for bends of radius ≥ 2.3σ (unit test against the
+    Bessel profile of a blurred ring), leaves 40 % of the shift at 1.9σ, and bends of
+    radius below 1.4σ image as a blob with no ridge to undo. The ends keep their positions
+    along the path; only the offsets across change.
+    """
+    normals = _normals(points)
+    curve = points.copy()
+    for _ in range(iterations):
+        offsets = _model_ridge_offsets(curve, normals, _resample(curve, 0.25), sigma_px)
+        curve = points - offsets[:, None] * normals
+    return curve
+
+
+def _model_ridge_offsets(points, normals, line, sigma_px, sweeps=3):
+    """Offsets (k,) px along the unit normals (k, 2) from ``points`` (k, 2) to the maxima
+    of the model darkness of the curve sampled at ``line`` (m, 2) px, blurred by σ."""
+    spacing = np.linalg.norm(np.gradient(line, axis=0), axis=1)
+
+    def model(at):
+        squared = np.sum((at[:, None, :] - line[None, :, :]) ** 2, axis=2)
+        return np.exp(-0.5 * squared / sigma_px**2) @ spacing
+
+    offset = np.zeros(len(points))
+    for _ in range(sweeps):
+        centre = points + offset[:, None] * normals
+        left, middle, right = (model(centre + o * normals) for o in (-1.0, 0.0, 1.0))
+        offset = offset + _parabola_vertex(left, middle, right)
+    return offset
 
 
 def _resample(points, step_px):

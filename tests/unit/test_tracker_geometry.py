@@ -1,0 +1,71 @@
+"""The tracker's sub-pixel geometry against analytic images: the scale selection finds a
+line's blur, the crest model undoes the inward shift of a blurred bend, and the tip is
+placed where a blurred line ends."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize_scalar
+from scipy.special import erf, i0e
+
+from leishsim.video.track import LINE_SCALES_UM, TrackingSettings, _follow_tip, _line_scale_px, _unblur
+
+
+def _gaussian_line_image(sigma_px, size=(160, 160), row=80.0):
+    """A horizontal line of Gaussian profile (σ px) ending at column 120, and a body blob."""
+    y, x = np.mgrid[0:size[0], 0:size[1]].astype(float)
+    end = 0.5 * (1 + erf((120.0 - x) / (math.sqrt(2) * sigma_px)))
+    line = 0.4 * np.exp(-0.5 * ((y - row) / sigma_px) ** 2) * end
+    body = np.hypot((x - 20) / 12, (y - row) / 6) < 1
+    return (line + 0.6 * body).astype(np.float32), body
+
+
+@pytest.mark.parametrize("sigma_px", [0.8, 1.1, 1.5])
+def test_scale_selection_finds_the_blur_of_a_gaussian_line(sigma_px):
+    # Lindeberg (1998): σ^(3/2)|λ_min| of a Gaussian line of width σ_l peaks at σ = σ_l
+    darkness, body = _gaussian_line_image(sigma_px)
+    px = 4.0  # 0.25 µm per pixel
+    step_px = (LINE_SCALES_UM[1] - LINE_SCALES_UM[0]) * px
+    selected = _line_scale_px(darkness, body, TrackingSettings(), px)
+    assert abs(selected - sigma_px) <= 1.5 * step_px + 0.05 * sigma_px
+
+
+def _ring_ridge_radius(radius, sigma):
+    """Radius of the maximum of a thin ring of ``radius`` blurred by a Gaussian of σ: its
+    profile is ∝ exp(−(r² + ρ²)/2σ²) I₀(rρ/σ²)."""
+    def minus_profile(r):
+        return -(np.log(i0e(r * radius / sigma**2)) + r * radius / sigma**2 - (r - 0) ** 2 / (2 * sigma**2))
+    return minimize_scalar(minus_profile, bounds=(0.0, radius), method="bounded",
+                           options={"xatol": 1e-10}).x
+
+
+@pytest.mark.parametrize("radius_px", [3.0, 4.0, 6.0])
+def test_the_crest_model_moves_a_blurred_bend_back_to_its_radius(radius_px):
+    sigma = 1.3
+    ridge = _ring_ridge_radius(radius_px, sigma)
+    assert ridge < radius_px - 0.3 * sigma**2 / (2 * radius_px)  # the ridge lies inside
+    angle = np.linspace(0.2, 2 * math.pi - 0.2, 200)  # most of a ring, so the ends matter little
+    points = 50.0 + ridge * np.column_stack([np.cos(angle), np.sin(angle)])
+    restored = _unblur(points, sigma)
+    middle = slice(60, 140)
+    # from a shift of 0.34, 0.23 and 0.15 px to within 0.035 px, about the ridge estimators'
+    # own difference (parabola vertices at ±1 px against the exact maximum)
+    np.testing.assert_allclose(np.linalg.norm(restored[middle] - 50.0, axis=1), radius_px, atol=0.035)
+
+
+def _line_end_profile(end_column, sigma):
+    y, x = np.mgrid[0:60, 0:160].astype(np.float32)
+    return (0.02 + 0.3 * np.exp(-0.5 * ((y - 30.3) / sigma) ** 2)
+            * 0.5 * (1 + erf((end_column - x) / (math.sqrt(2) * sigma)))).astype(np.float32)
+
+
+@pytest.mark.parametrize("traced_to", [88.0, 104.0])
+def test_the_tip_is_placed_where_the_blurred_line_ends(traced_to):
+    # a trace stopped short of the end (88) is extended, one past it (104) trimmed
+    end, sigma = 100.37, 1.4
+    profile = _line_end_profile(end, sigma)
+    points = np.column_stack([np.arange(30.0, traced_to + 0.5, 1.0), np.full(int(traced_to - 29), 30.3)])
+    followed = _follow_tip(points, profile, side_px=6.0)
+    assert followed[-1, 0] == pytest.approx(end, abs=0.15)
+    assert followed[-1, 1] == pytest.approx(30.3, abs=0.05)
