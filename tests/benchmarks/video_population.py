@@ -19,7 +19,7 @@ from leishsim.video.analysis import analyse_video  # noqa: E402
 from leishsim.video.io import write_avi  # noqa: E402
 from leishsim.video.population import population_video  # noqa: E402
 from leishsim.video.synth import render_video  # noqa: E402
-from leishsim.video.track import track_frame  # noqa: E402
+from leishsim.video.track import TrackingSettings, line_scale_um, track_frame  # noqa: E402
 
 SETTINGS = {"seed": 2019, "conditions": {"default": {}}}
 
@@ -49,10 +49,13 @@ def main():
     cv2.setNumThreads(1)
     cell, imaging, seed, _ = population_video(SETTINGS, "default", "cell_000")
     video, _ = render_video(cell, imaging, seed)
-    track_frame(video[0], imaging.um_per_px)
+    begin = time.perf_counter()
+    settings = TrackingSettings(ridge_scale_um=line_scale_um(video, imaging.um_per_px))
+    print(f"the flagellum's blur measured in {time.perf_counter() - begin:.2f} s on one core")
+    track_frame(video[0], imaging.um_per_px, settings)
     begin = time.perf_counter()
     for frame in video:
-        track_frame(frame, imaging.um_per_px)
+        track_frame(frame, imaging.um_per_px, settings)
     print(f"tracking alone: {len(video) / (time.perf_counter() - begin):.0f} frames/s on one core")
 
 

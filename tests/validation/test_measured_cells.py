@@ -18,7 +18,6 @@ of the 3 µm start) over the whole approach.
 """
 
 import numpy as np
-
 import pytest
 
 from leishsim.analysis.population import StandardApproach, population_row
@@ -68,7 +67,6 @@ def test_a_tracked_cell_behaves_as_its_ground_truth(name, tmp_path):
     np.testing.assert_allclose(closest["tracked"][:beats], closest["truth"][:beats], rtol=0, atol=GAP_TOLERANCE)
     assert rows["tracked"]["contact_theta_over_pi"] == pytest.approx(rows["truth"]["contact_theta_over_pi"],
                                                                      abs=0.02)
-
 
 
 def _closest_gap_per_beat(trajectory, frequency_hz):

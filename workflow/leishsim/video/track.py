@@ -427,12 +427,26 @@ def _model_ridge_offsets(points, normals, line, sigma_px, sweeps=3):
     return offset
 
 
+_MIN_KNOT_SPACING_PX = 0.1
+
+
 def _resample(points, step_px):
     """A cubic spline through points (k, 2) in chord length, resampled every ``step_px`` of
-    its arclength (interpolating, not smoothing: smoothing would cut the sharp crests)."""
+    its arclength (interpolating, not smoothing: smoothing would cut the sharp crests).
+
+    Points closer than ``_MIN_KNOT_SPACING_PX`` to the previous knot are left out (the last
+    point is kept in place of its predecessor): such knots carry no shape, but where the
+    path turns between them the spline overshoots without bound.
+    """
+    knots = [0]
+    for index in range(1, len(points)):
+        if np.linalg.norm(points[index] - points[knots[-1]]) > _MIN_KNOT_SPACING_PX:
+            knots.append(index)
+    if knots[-1] != len(points) - 1:
+        knots[-1 if len(knots) > 1 else len(knots):] = [len(points) - 1]
+    points = points[knots]
     chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-    keep = np.concatenate([[True], np.diff(chord) > 1e-6])
-    spline = CubicSpline(chord[keep], points[keep], axis=0)
+    spline = CubicSpline(chord, points, axis=0)
     fine = spline(np.linspace(0.0, chord[-1], 8 * len(points)))
     length = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(fine, axis=0), axis=1))])
     targets = np.arange(0.0, length[-1] + 1e-9, step_px)
