@@ -54,8 +54,8 @@ def _psf(step_um):
 
 
 def _thickness(cell, t, grid_x, grid_y):
-    """Optical thickness on the fine grid (fine h, fine w) at time t (s), body 1, flagellum
-    ``flagellum_level`` relative to it (set by the caller through the contrasts)."""
+    """The flagellum's and the body's optical thickness maps on the fine grid (fine h, fine w)
+    at time t (s), each 1 where it is thickest; the caller weights them by their contrasts."""
     width = cell.flagellum_width_um
     radius = 0.5 * width
     # the centreline up to L_f − r, and its cap: a ball of radius r at that end
