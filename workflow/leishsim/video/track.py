@@ -309,8 +309,20 @@ def _normals(points):
 def _refine_along(points, image, directions):
     """Move each point (k, 2) along its unit direction (k, 2) to the sub-pixel maximum of
     ``image``: the vertex of the parabola through the image at −1, 0, +1 px (at most ½ px)."""
-    left, centre, right = [_sample(image, points + o * directions) for o in (-1.0, 0.0, 1.0)]
-    return points + _parabola_vertex(left, centre, right)[:, None] * directions
+    offset = _parabola_steps(lambda at: _sample(image, at), points, directions)
+    return points + offset[:, None] * directions
+
+
+def _parabola_steps(value_at, points, directions, sweeps=1):
+    """Offsets (k,) along the unit directions (k, 2) from points (k, 2) to the maxima of
+    ``value_at`` (a function of points (k, 2), giving (k,)): ``sweeps`` parabola steps,
+    each through the values at −1, 0, +1 px about the current offset (at most ½ px)."""
+    offset = np.zeros(len(points))
+    for _ in range(sweeps):
+        centre = points + offset[:, None] * directions
+        left, middle, right = (value_at(centre + o * directions) for o in (-1.0, 0.0, 1.0))
+        offset = offset + _parabola_vertex(left, middle, right)
+    return offset
 
 
 def _sample(image, points):
@@ -385,6 +397,10 @@ def _follow_tip(points, profile, side_px, max_steps=40):
     return np.array(points)
 
 
+#: the model line of :func:`_unblur` is sampled this finely (px), well below its σ
+_MODEL_STEP_PX = 0.25
+
+
 def _unblur(points, sigma_px, iterations=3):
     """The curve (k, 2) px whose blurred image has its ridge at ``points``.
 
@@ -405,7 +421,7 @@ def _unblur(points, sigma_px, iterations=3):
     normals = _normals(points)
     curve = points.copy()
     for _ in range(iterations):
-        offsets = _model_ridge_offsets(curve, normals, _resample(curve, 0.25), sigma_px)
+        offsets = _model_ridge_offsets(curve, normals, _resample(curve, _MODEL_STEP_PX), sigma_px)
         curve = points - offsets[:, None] * normals
     return curve
 
@@ -419,12 +435,7 @@ def _model_ridge_offsets(points, normals, line, sigma_px, sweeps=3):
         squared = np.sum((at[:, None, :] - line[None, :, :]) ** 2, axis=2)
         return np.exp(-0.5 * squared / sigma_px**2) @ spacing
 
-    offset = np.zeros(len(points))
-    for _ in range(sweeps):
-        centre = points + offset[:, None] * normals
-        left, middle, right = (model(centre + o * normals) for o in (-1.0, 0.0, 1.0))
-        offset = offset + _parabola_vertex(left, middle, right)
-    return offset
+    return _parabola_steps(model, points, normals, sweeps)
 
 
 _MIN_KNOT_SPACING_PX = 0.1
@@ -443,7 +454,10 @@ def _resample(points, step_px):
         if np.linalg.norm(points[index] - points[knots[-1]]) > _MIN_KNOT_SPACING_PX:
             knots.append(index)
     if knots[-1] != len(points) - 1:
-        knots[-1 if len(knots) > 1 else len(knots):] = [len(points) - 1]
+        if len(knots) > 1:
+            knots[-1] = len(points) - 1
+        else:
+            knots.append(len(points) - 1)
     points = points[knots]
     chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     spline = CubicSpline(chord, points, axis=0)
