@@ -47,11 +47,27 @@ def test_the_crest_model_moves_a_blurred_bend_back_to_its_radius(radius_px):
     assert ridge < radius_px - 0.3 * sigma**2 / (2 * radius_px)  # the ridge lies inside
     angle = np.linspace(0.2, 2 * math.pi - 0.2, 200)  # most of a ring, so the ends matter little
     points = 50.0 + ridge * np.column_stack([np.cos(angle), np.sin(angle)])
-    restored = _unblur(points, sigma)
+    restored = _unblur(points, sigma, sigma / math.sqrt(2))
     middle = slice(60, 140)
     # from a shift of 0.34, 0.23 and 0.15 px to within 0.035 px, about the ridge estimators'
     # own difference (parabola vertices at ±1 px against the exact maximum)
     np.testing.assert_allclose(np.linalg.norm(restored[middle] - 50.0, axis=1), radius_px, atol=0.035)
+
+
+def test_the_crest_model_does_not_amplify_the_tracked_points_noise():
+    # a straight line's tracked points jittered across by 0.05 px (white): unblurring is a
+    # deconvolution, so unless its steps are smoothed each one adds the jitter again
+    # (three steps: ×3.0 rms); smoothed, only the band between the smoothing's width and
+    # the model's blur is still sharpened (×1.4)
+    rng = np.random.default_rng(7)
+    along = np.arange(0.0, 80.0, 1.1)
+    jitter = 0.05 * rng.standard_normal(len(along))
+    direction, normal = np.array([0.8, 0.6]), np.array([-0.6, 0.8])
+    points = 20.0 + along[:, None] * direction + jitter[:, None] * normal
+    restored = _unblur(points, 1.4, 1.0)
+    across = (restored - 20.0) @ normal
+    middle = slice(10, -10)
+    assert np.sqrt(np.mean(across[middle] ** 2)) < 1.5 * np.sqrt(np.mean(jitter[middle] ** 2))
 
 
 def _line_end_profile(end_column, sigma):

@@ -109,12 +109,13 @@ def track_frame(frame, um_per_px, settings=TrackingSettings()):
     profile = cv2.GaussianBlur(darkness, (0, 0), scale)
     path = _ridge_centres(path.astype(float), profile)
     path = _follow_tip(path, profile, 3.0 * math.sqrt(2.0) * scale + 1.0)
-    path = _unblur(path, math.sqrt(2.0) * scale)
+    path = _unblur(path, math.sqrt(2.0) * scale, scale)
     # the base is the body's anterior pole: the end of its long axis on the flagellum's side
     axis = axes[:, -1] * np.sign((path[0] - centroid) @ axes[:, -1])
     base = centroid + 0.5 * body_length * axis
     points = _resample(np.vstack([base, path]), ARCLENGTH_STEP_UM * px)
-    length = np.sum(np.linalg.norm(np.diff(points, axis=0), axis=1))
+    # to the traced tip, not to the last whole step before it (a mean half-step short)
+    length = np.sum(np.linalg.norm(np.diff(points, axis=0), axis=1)) + np.linalg.norm(path[-1] - points[-1])
     axis = points[0] - centroid
     e1 = axis / np.linalg.norm(axis)
     e2 = np.array([-e1[1], e1[0]])
@@ -401,29 +402,41 @@ def _follow_tip(points, profile, side_px, max_steps=40):
 _MODEL_STEP_PX = 0.25
 
 
-def _unblur(points, sigma_px, iterations=3):
+def _unblur(points, sigma_px, resolution_px, iterations=3):
     """The curve (k, 2) px whose blurred image has its ridge at ``points``.
 
     A curved line blurred by a Gaussian of σ has its darkness ridge inside the bend, by
     ≈ σ²κ/2 for curvature κ and more at bends of radius ≲ 2σ: the tracked crests are too
     low. The line is modelled as a chain of Gaussians of σ = ``sigma_px`` (its own image
     width and the profile's smoothing together), M(x) = Σ_j Δs_j exp(−|x − c_j|²/2σ²)
-    over points c_j of the curve, and the fixed point c = p − δ(c) n is iterated, δ(c) the
-    offset of M's ridge from c along the normals n of the tracked points p. A plain
-    fixed-point step, not a Newton one: near a bend of radius ≈ σ the ridge moves several
-    times faster than the line, and a step that followed it would amplify the tracked
-    points' noise as much (on the low-SNR videos it lengthened the flagellum by 3 %). So
-    the correction is exact to 0.03 px for bends of radius ≥ 2.3σ (unit test against the
+    over points c_j of the curve c = p − u n, p the tracked points and n their normals.
+    The shift u is found by iterating u ← u − S(u − δ(c)), δ(c) the offset of M's ridge
+    from c along n, until M's ridge lies on p.
+
+    S is a Gaussian smoothing along the path of width ``resolution_px`` (the image's blur
+    σ_l: no finer detail of the line survives in it), because the correction undoes a
+    blur. Unsmoothed (u ← δ(c)), each step adds the tracked points' pixel-scale noise
+    again, which the blurred model cannot follow: three steps made it four times larger,
+    and the flagellum 1–2 % too long.
+
+    The step is a fixed-point one, not a Newton one: near a bend of radius ≈ σ the ridge
+    moves several times faster than the line, and a step that followed it would amplify
+    the noise as much (on the low-SNR videos it lengthened the flagellum by 3 %). So the
+    correction is exact to 0.03 px for bends of radius ≥ 2.3σ (unit test against the
     Bessel profile of a blurred ring), leaves 40 % of the shift at 1.9σ, and bends of
     radius below 1.4σ image as a blob with no ridge to undo. The ends keep their positions
     along the path; only the offsets across change.
     """
     normals = _normals(points)
-    curve = points.copy()
+    arclength = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    smoothing = np.exp(-0.5 * ((arclength[:, None] - arclength[None, :]) / resolution_px) ** 2)
+    smoothing /= smoothing.sum(axis=1, keepdims=True)
+    shift = np.zeros(len(points))
     for _ in range(iterations):
+        curve = points - shift[:, None] * normals
         offsets = _model_ridge_offsets(curve, normals, _resample(curve, _MODEL_STEP_PX), sigma_px)
-        curve = points - offsets[:, None] * normals
-    return curve
+        shift -= smoothing @ (shift - offsets)
+    return points - shift[:, None] * normals
 
 
 def _model_ridge_offsets(points, normals, line, sigma_px, sweeps=3):
