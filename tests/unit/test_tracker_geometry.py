@@ -85,3 +85,12 @@ def test_the_tip_is_placed_where_the_blurred_line_ends(traced_to):
     followed = _follow_tip(points, profile, side_px=6.0)
     assert followed[-1, 0] == pytest.approx(end, abs=0.15)
     assert followed[-1, 1] == pytest.approx(30.3, abs=0.05)
+
+
+def test_a_trace_that_never_reaches_its_line_level_has_no_tip():
+    # a 7 px stub on a ramp falling towards its end, the ramp the same beside it: the
+    # trimming stops at three points still below the level, so no end can be placed
+    y, x = np.mgrid[0:40, 0:40].astype(np.float32)
+    profile = np.clip(1.0 - 0.12 * (x - 10.0), 0.0, 1.0).astype(np.float32)
+    points = np.column_stack([np.arange(10.0, 17.0), np.full(7, 20.0)])
+    assert _follow_tip(points, profile, side_px=4.0) is None

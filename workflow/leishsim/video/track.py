@@ -109,6 +109,8 @@ def track_frame(frame, um_per_px, settings=TrackingSettings()):
     profile = cv2.GaussianBlur(darkness, (0, 0), scale)
     path = _ridge_centres(path.astype(float), profile)
     path = _follow_tip(path, profile, 3.0 * math.sqrt(2.0) * scale + 1.0)
+    if path is None:
+        return FrameTrace(False, centroid * um_per_px, body_length=body_length * um_per_px)
     path = _unblur(path, math.sqrt(2.0) * scale, scale)
     # the base is the body's anterior pole: the end of its long axis on the flagellum's side
     axis = axes[:, -1] * np.sign((path[0] - centroid) @ axes[:, -1])
@@ -366,7 +368,8 @@ def _follow_tip(points, profile, side_px, max_steps=40):
     stretch: not zero, as the darkness is clipped at zero and its noise so biased upwards.
     Points past the half-level are dropped; then the path is continued along its
     tangent, each step re-centred across, until the profile falls below it, the end
-    placed between the last two steps by linear interpolation.
+    placed between the last two steps by linear interpolation. None if the trimmed
+    path's last point is still below the level.
     """
     values = _sample(profile, points)
     keep = len(points)
@@ -380,8 +383,12 @@ def _follow_tip(points, profile, side_px, max_steps=40):
         half = 0.5 * (np.median(values[:keep][near_tip]) + np.median(beside))
         while keep > 3 and values[keep - 1] < half:
             keep -= 1
-    points = list(points[:keep])
     value = values[keep - 1]
+    if value < half:
+        # a trace that never reaches its own line's level (a stub on a gradient): its
+        # end cannot be placed between a step above the level and one below it
+        return None
+    points = list(points[:keep])
     for _ in range(max_steps):
         tangent = points[-1] - points[-3]
         tangent /= max(np.linalg.norm(tangent), 1e-12)
