@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from leishsim.analysis.long_time import (classify, configuration_path, contact_point, long_time_table_latex,
+from leishsim.analysis.long_time import (classify, configuration_path, contact_point,
                                          run_summary, running_mean_difference, running_period_mean,
                                          start_and_end_meshes, sweep_ends)
 from leishsim.analysis.phase_plane import contact_height
@@ -162,21 +162,6 @@ def test_run_summary_reports_the_contact_point_only_for_contact():
     t = np.linspace(0, 6 * PERIOD, 100)
     away = run_summary(CELL, table(t, 0.6 + 0.1 * t, np.full_like(t, np.pi / 2)))
     assert away["outcome"] == "deflected" and away["contact_part"] == "" and np.isnan(away["contact_gap"])
-
-
-def test_run_table_names_the_contact_only_for_contact_and_marks_no_force():
-    rows = pd.DataFrame([
-        {"run": "collision", "theta_over_pi": 0.35, "h": 1.4, "roll_over_pi": 0.0, "start_phase": 0.0,
-         "wall_force": 0.0, "beats": 40, "outcome": "contact", "final_theta_over_pi": 0.341, "final_h": 0.62,
-         "final_roll_over_pi": 0.0, "contact_part": "flagellum", "contact_distance_from_tip": 0.0051},
-        {"run": "puller_parallel", "theta_over_pi": 0.5, "h": 0.25, "roll_over_pi": 0.1, "start_phase": 0.5,
-         "wall_force": 1e4, "beats": 40, "outcome": "deflected", "final_theta_over_pi": 0.579, "final_h": 0.759,
-         "final_roll_over_pi": 0.0123, "contact_part": "", "contact_distance_from_tip": np.nan}])
-    lines = long_time_table_latex(rows).splitlines()
-    assert lines[4] == (r"collision & (0.35, 1.4, 0) & 0 & — & 40 & contact & (0.341, 0.620, 0.000) & "
-                        r"flagellum, 0.005 from tip \\")
-    assert lines[5] == (r"puller\_parallel & (0.5, 0.25, 0.1) & 0.5 & 1e4 & 40 & deflected & "
-                        r"(0.579, 0.759, 0.012) &  \\")
 
 
 def test_run_summary_finds_where_a_run_lingers_before_it_leaves():

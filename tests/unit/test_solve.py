@@ -8,10 +8,10 @@ from scipy.spatial.transform import Rotation
 from leishsim.dynamics import WallForce, instantaneous_velocity
 from leishsim.dynamics.velocity import lab_mesh
 from leishsim.geometry import capped_tube, icosphere, merge
-from leishsim.stokes.assembly import element_geometry
 import leishsim.stokes.solve as solve
 from leishsim.stokes.solve import (SingleLayer, dense_factor, plus_rotated_blocks, resistance_matrix, solve_dense,
                                    solve_mobility, solve_preconditioned)
+from leishsim.stokes.surface_integrals import element_geometry
 from leishsim.swimmer.morphology import Morphology
 from leishsim.swimmer.promastigote import VirtualPromastigote
 

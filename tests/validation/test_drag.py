@@ -7,11 +7,13 @@ import pandas as pd
 import pytest
 
 from leishsim.analysis.drag import (axial_translation, cumulative_axial_drag, drag_difference,
-                                    drag_difference_table, drag_table_latex, half_drags, published_comparison,
-                                    published_table, region_integral, straight_cell)
+                                    drag_difference_table, half_drags, published_comparison,
+                                    published_table, straight_cell)
 from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import icosphere
+from leishsim.latex_tables import drag_difference_tabular
 from leishsim.stokes.solve import SingleLayer, solve_dense
+from leishsim.stokes.surface_integrals import region_integral
 from leishsim.swimmer.morphology import Morphology
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
@@ -81,7 +83,7 @@ def test_table_trends_and_intersections():
                 "body_length_theta_over_pi": 0.4}
     table = drag_difference_table(settings, morphology=COARSE)
     assert set(table["elements"]) == {"curved"}
-    assert drag_table_latex(table).count(r"$\cdot$") == 1
+    assert drag_difference_tabular(table).count(r"$\cdot$") == 1
     angle = table[table["part"] == "angle"].set_index(["h", "theta_over_pi"])["drag_difference"]
     assert np.isnan(angle[(0.6, 0.2)]) and np.isfinite(angle[(1.2, 0.2)])
     assert angle[(0.6, 0.5)] > angle[(1.2, 0.5)]

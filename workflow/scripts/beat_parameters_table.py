@@ -3,8 +3,9 @@
 import pandas as pd
 
 from leishsim.io import read_table
+from leishsim.latex_tables import beat_parameters_tabular
 from leishsim.runtime import snakemake_job
-from leishsim.video.summary import population_summary, summary_latex
+from leishsim.video.summary import population_summary
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     beats = pd.concat([read_table(path)[0] for path in snakemake.input.tracked], ignore_index=True)
@@ -12,4 +13,4 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     print(summary.to_string())
     summary.to_csv(snakemake.output.csv, index=False, float_format="%.4g")
     with open(snakemake.output.tex, "w") as tex:
-        tex.write(summary_latex(summary))
+        tex.write(beat_parameters_tabular(summary))

@@ -5,10 +5,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from leishsim.analysis.long_time import long_time_table_latex, run_summary, running_mean_difference, sweep_ends
+from leishsim.analysis.long_time import run_summary, running_mean_difference, sweep_ends
 from leishsim.analysis.run_spec import RunSpec
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
+from leishsim.latex_tables import long_time_tabular
 from leishsim.runtime import snakemake_job
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
@@ -24,7 +25,7 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     table = pd.DataFrame(rows)
     print(table.to_string())
     table.to_csv(snakemake.output.csv, index=False, float_format="%.6g")
-    Path(snakemake.output.tex).write_text(long_time_table_latex(table))
+    Path(snakemake.output.tex).write_text(long_time_tabular(table))
     sweep_ends(table, snakemake.params.sweep_parameters).to_csv(snakemake.output.sweep_ends, index=False,
                                                                 float_format="%.6g")
     checks = []

@@ -23,105 +23,16 @@ from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
-from numba import njit
 
 from leishsim.dynamics.velocity import minimum_gap
 from leishsim.geometry import TriangleMesh, merge
 from leishsim.progress import Progress
-from leishsim.stokes.assembly import element_geometry, element_point
-from leishsim.stokes.quadrature import triangle_rule
 from leishsim.stokes.solve import SingleLayer, solve_dense
+from leishsim.stokes.surface_integrals import region_integral
 from leishsim.swimmer.frames import planar_configuration
 from leishsim.swimmer.morphology import Morphology
 
 log = logging.getLogger(__name__)
-
-#: Subdivision depth of the elements that the cutting plane crosses: the part of a
-#: crossed leaf assigned to the wrong side shrinks by half per level.
-CUT_DEPTH = 10
-_TESTS = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0],
-                   [0.5, 0.5, 0.0], [0.0, 0.5, 0.5], [0.5, 0.0, 0.5], [1 / 3, 1 / 3, 1 / 3]])
-
-
-@njit(cache=True, fastmath=False)
-def _inside(g, xi, eta, points, normals):
-    """Whether the element point (ξ, η) has (y − p_j)·n_j < 0 for every plane j, and its Jacobian."""
-    x0, x1, x2, jac = element_point(g, xi, eta)
-    for j in range(points.shape[0]):
-        if (x0 - points[j, 0]) * normals[j, 0] + (x1 - points[j, 1]) * normals[j, 1] \
-                + (x2 - points[j, 2]) * normals[j, 2] >= 0.0:
-            return False, jac
-    return True, jac
-
-
-@njit(cache=True, fastmath=False)
-def _region_integral(geometry, faces, density, points, normals, bary, weights, tests, max_depth):
-    """∫ q dS over the part of the surface with (y − p_j)·n_j < 0 for every j, shape (3,).
-
-    q is linear on each element from its vertex values ``density`` (n, 3). Elements
-    (and sub-elements) with test points inside and outside the region are split into
-    four, to ``max_depth`` levels; at the deepest level each Gauss point is decided.
-    """
-    total = np.zeros(3)
-    stack = np.empty((1 + 3 * max_depth, 3, 2))
-    levels = np.empty(1 + 3 * max_depth, dtype=np.int64)
-    for e in range(faces.shape[0]):
-        g = geometry[e]
-        stack[0] = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
-        levels[0] = 0
-        top = 1
-        while top > 0:
-            top -= 1
-            p = stack[top].copy()
-            level = levels[top]
-            inner = outer = 0
-            for t in range(tests.shape[0]):
-                xi = tests[t, 0] * p[0, 0] + tests[t, 1] * p[1, 0] + tests[t, 2] * p[2, 0]
-                eta = tests[t, 0] * p[0, 1] + tests[t, 1] * p[1, 1] + tests[t, 2] * p[2, 1]
-                inside, _ = _inside(g, xi, eta, points, normals)
-                if inside:
-                    inner += 1
-                else:
-                    outer += 1
-            if inner == 0:
-                continue
-            if outer > 0 and level < max_depth:
-                m01 = 0.5 * (p[0] + p[1])
-                m12 = 0.5 * (p[1] + p[2])
-                m20 = 0.5 * (p[2] + p[0])
-                for child in ((p[0], m01, m20), (m01, p[1], m12), (m20, m12, p[2]), (m01, m12, m20)):
-                    for k in range(3):
-                        stack[top, k] = child[k]
-                    levels[top] = level + 1
-                    top += 1
-                continue
-            det = abs((p[1, 0] - p[0, 0]) * (p[2, 1] - p[0, 1]) - (p[2, 0] - p[0, 0]) * (p[1, 1] - p[0, 1]))
-            for q in range(weights.shape[0]):
-                xi = bary[q, 0] * p[0, 0] + bary[q, 1] * p[1, 0] + bary[q, 2] * p[2, 0]
-                eta = bary[q, 0] * p[0, 1] + bary[q, 1] * p[1, 1] + bary[q, 2] * p[2, 1]
-                inside, jac = _inside(g, xi, eta, points, normals)
-                if outer > 0 and not inside:
-                    continue
-                w = 0.5 * det * weights[q] * jac
-                l0 = 1.0 - xi - eta
-                for i in range(3):
-                    total[i] += w * (l0 * density[faces[e, 0], i] + xi * density[faces[e, 1], i]
-                                     + eta * density[faces[e, 2], i])
-    return total
-
-
-def region_integral(mesh, density, points, normals):
-    """∫ q dS over the part of ``mesh`` where (y − p_j)·n_j < 0 for every plane j, shape (3,).
-
-    ``density`` (n, 3): vertex values of q, linear on each curved element; ``points``,
-    ``normals`` (k, 3): a point and a normal of each plane (k ≥ 1).
-    """
-    bary, weights = triangle_rule(5)
-    points, normals = np.atleast_2d(np.asarray(points, dtype=float)), np.atleast_2d(np.asarray(normals, dtype=float))
-    return _region_integral(element_geometry(mesh), np.ascontiguousarray(mesh.faces, dtype=np.int64),
-                            np.ascontiguousarray(density, dtype=float), np.ascontiguousarray(points),
-                            np.ascontiguousarray(normals), bary, weights, _TESTS, CUT_DEPTH)
-
 
 #: element geometries of the table: "curved" (6-node, the exact surface between the
 #: vertices) and "flat" (the chord triangles, as in the study's BEM code, most likely)
@@ -294,26 +205,3 @@ def published_comparison(table):
                      "max_abs_difference_percent": difference.abs().max(),
                      "omitted_by_both": int((ours & theirs).sum()), "omitted_by_one": int((ours ^ theirs).sum())})
     return pd.DataFrame(rows, columns=list(COMPARISON_COLUMNS))
-
-
-def drag_table_latex(table, elements="curved"):
-    """Table 1 at one element geometry as a LaTeX tabular: rows h; columns θ/π, then body
-    length; "·" where the cell reaches the wall. Values in percent to one decimal."""
-    table = table[table["elements"] == elements]
-    angles = table[table["part"] == "angle"].pivot(index="h", columns="theta_over_pi", values="drag_difference")
-    lengths = table[table["part"] == "body length"].pivot(index="h", columns="body_length",
-                                                          values="drag_difference")
-
-    def cell(value):
-        return r"$\cdot$" if np.isnan(value) else f"{value:.1f}"
-
-    lines = [r"\begin{tabular}{c|" + "c" * angles.shape[1] + "|" + "c" * lengths.shape[1] + "}",
-             rf" & \multicolumn{{{angles.shape[1]}}}{{c|}}{{$\theta/\pi$}}"
-             rf" & \multicolumn{{{lengths.shape[1]}}}{{c}}{{body length}} \\",
-             "$h$ & " + " & ".join(f"{v:g}" for v in angles.columns) + " & "
-             + " & ".join(f"{v:g}" for v in lengths.columns) + r" \\", r"\hline"]
-    for h in angles.index:
-        lines.append(f"{h:g} & " + " & ".join(cell(v) for v in angles.loc[h]) + " & "
-                     + " & ".join(cell(v) for v in lengths.loc[h]) + r" \\")
-    lines.append(r"\end{tabular}")
-    return "\n".join(lines) + "\n"

@@ -152,33 +152,6 @@ def start_and_end_meshes(cell, trajectory):
     return [lab_parts(cell, trajectory.iloc[index]) for index in (0, -1)]
 
 
-def long_time_table_latex(table):
-    """The runs of :func:`run_summary` rows (with their run specs) as a LaTeX tabular: start
-    (θ/π, h, ψ/π) and beat phase, wall-force strength g ("—": none), beats, outcome, the end
-    (θ̄/π, h̄, ψ̄/π) and, for contact, the part touched and its distance from the flagellar tip."""
-
-    def contact(row):
-        if row["outcome"] != "contact":
-            return ""
-        if row["contact_part"] == "flagellum":
-            return f"flagellum, {row['contact_distance_from_tip']:.3f} from tip"
-        return str(row["contact_part"])
-
-    lines = [r"\begin{tabular}{llllllll}", r"\hline",
-             r"run & start $(\theta/\pi, h, \psi/\pi)$ & phase & $g$ & beats & outcome & "
-             r"end $(\bar\theta/\pi, \bar h, \bar\psi/\pi)$ & first contact \\",
-             r"\hline"]
-    for row in table.to_dict("records"):
-        force = f"{row['wall_force']:.0e}".replace("e+0", "e") if row["wall_force"] > 0 else "—"
-        name = str(row["run"]).replace("_", r"\_")
-        lines.append(f"{name} & ({row['theta_over_pi']:.3g}, {row['h']:.3g}, {row['roll_over_pi']:.3g}) & "
-                     f"{row['start_phase']:.3g} & {force} & {row['beats']:g} & {row['outcome']} & "
-                     f"({row['final_theta_over_pi']:.3f}, {row['final_h']:.3f}, {row['final_roll_over_pi']:.3f}) & "
-                     f"{contact(row)} \\\\")
-    lines += [r"\hline", r"\end{tabular}"]
-    return "\n".join(lines) + "\n"
-
-
 def running_mean_difference(trajectory, reference, period):
     """How far the running period means of ``trajectory`` stray from those of ``reference``
     (the same run at a smaller step, say): a dict of the largest |Δh̄|, |Δθ̄|/π and |Δψ̄|/π

@@ -14,12 +14,10 @@ left out.
 """
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
-from leishsim.stokes.assembly import element_geometry, element_samples
-from leishsim.stokes.quadrature import split_triangle, triangle_rule
+from leishsim.stokes.surface_integrals import composite_rule, element_geometry, element_samples
 
 MAX_LEVEL = 6
 
@@ -44,12 +42,14 @@ class WallForce:
         """Net force and torque about ``centre`` on the swimmer's surface, lab frame: (3,), (3,)."""
         geometry = element_geometry(mesh)
         heights = geometry[:, :, 0]
+        if heights.min() <= 0:  # at a node; the quadrature points below catch an element that dips between them
+            raise ValueError("the swimmer's surface touches the wall, where the repulsive force is unbounded")
         near = np.flatnonzero(heights.min(axis=1) < self.cutoff * self.range)
         spreads = np.ptp(heights[near], axis=1)
         levels = np.clip(np.ceil(np.log2(np.maximum(2.0 * spreads / self.range, 1.0))), 0, MAX_LEVEL).astype(int)
         force, torque = np.zeros(3), np.zeros(3)
         for level in np.unique(levels):  # the elements that share a rule, together
-            points, samples = element_samples(geometry[near[levels == level]], *_composite_rule(level))
+            points, samples = element_samples(geometry[near[levels == level]], *composite_rule(level))
             if np.any(points[:, :, 0] <= 0):
                 raise ValueError("the swimmer's surface touches the wall, where the repulsive force is unbounded")
             pressure = samples.sum(axis=2) * self.density(points[:, :, 0])
@@ -58,17 +58,3 @@ class WallForce:
             force[0] += pressure.sum()
             torque += [0.0, (arms[:, :, 2] * pressure).sum(), -(arms[:, :, 1] * pressure).sum()]
         return force, torque
-
-
-@lru_cache(maxsize=None)
-def _composite_rule(level):
-    """The degree-5 rule on the 4^level equal parts of the reference triangle:
-    barycentric points (p, 3) and weights (p,) summing to 1."""
-    parts = [np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])]
-    for _ in range(level):
-        parts = [child for p in parts for child in split_triangle(p)]
-    bary, weights = triangle_rule(5)
-    local = np.concatenate([bary @ p for p in parts])
-    rule = np.ascontiguousarray(np.column_stack([1.0 - local.sum(axis=1), local]))
-    return rule, np.tile(weights, len(parts)) / len(parts)
-

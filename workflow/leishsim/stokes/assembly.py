@@ -65,6 +65,8 @@ from numba import njit, prange, types
 
 from leishsim.stokes.kernels import stokeslet_components, stokeslet_into, wall_image_components, wall_image_into
 from leishsim.stokes.quadrature import duffy_rule, triangle_rule
+from leishsim.stokes.surface_integrals import (compiled_array, element_geometry, element_point, element_samples,
+                                               split_in_place)
 
 #: Integration settings: Duffy with ``duffy_points``² points at the pole; subdivision
 #: while distance < ``near_factor`` × size, to ``max_depth``; the rule of ``degree``
@@ -79,42 +81,6 @@ _STACK_SIZE = 64  # depth-first subdivision holds at most 1 + 3 · max_depth ent
 # the kernel: a call of a separately compiled function is opaque to the compiler, and inlining
 # makes the whole assembly about twice as fast (tests/benchmarks/bem_solve.py). Those called
 # once per (sub-)element are not, which keeps the first compilation at about 25 s.
-
-
-@njit(cache=True, fastmath=False, inline="always")
-def element_frame(g, xi, eta):
-    """Position and area vector of the quadratic element ``g`` (6, 3) at (ξ, η).
-
-    ``g`` rows: vertices 0, 1, 2, then the midpoints of edges 01, 12, 20. Returns
-    (x1, x2, x3, a1, a2, a3) with a = ∂x/∂ξ × ∂x/∂η: the outward normal times the
-    area Jacobian for faces ordered counter-clockwise seen from outside.
-    """
-    l0 = 1.0 - xi - eta
-    n = (l0 * (2.0 * l0 - 1.0), xi * (2.0 * xi - 1.0), eta * (2.0 * eta - 1.0),
-         4.0 * l0 * xi, 4.0 * xi * eta, 4.0 * eta * l0)
-    dxi = (1.0 - 4.0 * l0, 4.0 * xi - 1.0, 0.0, 4.0 * (l0 - xi), 4.0 * eta, -4.0 * eta)
-    deta = (1.0 - 4.0 * l0, 0.0, 4.0 * eta - 1.0, -4.0 * xi, 4.0 * xi, 4.0 * (l0 - eta))
-    x0 = x1 = x2 = 0.0
-    a0 = a1 = a2 = 0.0
-    b0 = b1 = b2 = 0.0
-    for k in range(6):
-        x0 += n[k] * g[k, 0]
-        x1 += n[k] * g[k, 1]
-        x2 += n[k] * g[k, 2]
-        a0 += dxi[k] * g[k, 0]
-        a1 += dxi[k] * g[k, 1]
-        a2 += dxi[k] * g[k, 2]
-        b0 += deta[k] * g[k, 0]
-        b1 += deta[k] * g[k, 1]
-        b2 += deta[k] * g[k, 2]
-    return x0, x1, x2, a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
-
-
-@njit(cache=True, fastmath=False, inline="always")
-def element_point(g, xi, eta):
-    """Position and area Jacobian J = |∂x/∂ξ × ∂x/∂η| of element ``g`` at (ξ, η)."""
-    x0, x1, x2, a0, a1, a2 = element_frame(g, xi, eta)
-    return x0, x1, x2, np.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
 
 
 #: The kernels the assembly integrates, by the number its compiled loops take (``kind``):
@@ -157,29 +123,6 @@ def _regular(kind, xc, g, p, bary, weights, y, G, out):
         xi = bary[q, 0] * p[0, 0] + bary[q, 1] * p[1, 0] + bary[q, 2] * p[2, 0]
         eta = bary[q, 0] * p[0, 1] + bary[q, 1] * p[1, 1] + bary[q, 2] * p[2, 1]
         _add_point(kind, xc, g, xi, eta, 0.5 * det * weights[q], y, G, out)
-
-
-@njit(cache=True, fastmath=False)
-def element_samples(geometry, bary, weights):
-    """A Gauss rule on every whole element: points (m, q, 3) and weights (m, q, 3).
-
-    ``samples[e, q, a] = ½ w_q J(ξ_q, η_q) λ_a(ξ_q, η_q)``, so that
-    ``∫_e f λ_a dS ≈ Σ_q samples[e, q, a] f(points[e, q])``. Computed once per mesh,
-    not once per collocation point.
-    """
-    m = geometry.shape[0]
-    points = np.empty((m, weights.shape[0], 3))
-    samples = np.empty((m, weights.shape[0], 3))
-    for e in range(m):
-        for q in range(weights.shape[0]):
-            xi = bary[q, 1]
-            eta = bary[q, 2]
-            points[e, q, 0], points[e, q, 1], points[e, q, 2], jac = element_point(geometry[e], xi, eta)
-            w = 0.5 * weights[q] * jac
-            samples[e, q, 0] = w * (1.0 - xi - eta)
-            samples[e, q, 1] = w * xi
-            samples[e, q, 2] = w * eta
-    return points, samples
 
 
 @njit(cache=True, fastmath=False)
@@ -246,20 +189,12 @@ def integrate_element(kind, xc, g, singular, bary, weights, uv, duffy_weights,
         s = corner[top]
         # the part at x_c itself is refined only for the wall image: Duffy takes the pole
         if level < max_depth and _is_near(g, p, xc, s < 0, kind == 1, near_factor):
-            # children (0, 01, 20), (01, 1, 12), (20, 12, 2), (01, 12, 20): child c keeps
-            # corner c of its parent, so it inherits the singular corner
-            v = ((p[0, 0], p[0, 1]), (p[1, 0], p[1, 1]), (p[2, 0], p[2, 1]),
-                 (0.5 * (p[0, 0] + p[1, 0]), 0.5 * (p[0, 1] + p[1, 1])),
-                 (0.5 * (p[1, 0] + p[2, 0]), 0.5 * (p[1, 1] + p[2, 1])),
-                 (0.5 * (p[2, 0] + p[0, 0]), 0.5 * (p[2, 1] + p[0, 1])))
-            children = ((0, 3, 5), (3, 1, 4), (5, 4, 2), (3, 4, 5))
+            # child c keeps corner c of its parent, so it inherits the singular corner
+            split_in_place(stack, top)
             for c in range(4):
-                for k in range(3):
-                    stack[top, k, 0] = v[children[c][k]][0]
-                    stack[top, k, 1] = v[children[c][k]][1]
-                depth[top] = level + 1
-                corner[top] = s if c == s else -1
-                top += 1
+                depth[top + c] = level + 1
+                corner[top + c] = s if c == s else -1
+            top += 4
         elif s >= 0:
             _duffy(kind, xc, g, p, s, uv, duffy_weights, y, G, out)
         else:
@@ -410,19 +345,6 @@ def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, d
     return A / (8.0 * np.pi)
 
 
-def element_geometry(mesh):
-    """The 6-node geometry of every face, shape (m, 6, 3): vertices, then edge midpoints.
-
-    Uses ``mesh.edge_midpoints`` (m, 3, 3) — points on the exact surface halfway along
-    the edges 01, 12, 20 — when the mesh has them, else the chord midpoints (flat faces).
-    """
-    corners = mesh.vertices[mesh.faces]
-    midpoints = getattr(mesh, "edge_midpoints", None)
-    if midpoints is None:
-        midpoints = 0.5 * (corners + np.roll(corners, -1, axis=1))
-    return compiled_array(np.concatenate([corners, midpoints], axis=1), np.float64)
-
-
 def quadrature_arrays(quadrature=None):
     """Rule arrays for the assembly from a settings dict (see ``DEFAULT_QUADRATURE``)."""
     settings = {**DEFAULT_QUADRATURE, **(quadrature or {})}
@@ -466,9 +388,3 @@ def single_layer_matrix(mesh, *, kernel, quadrature=None):
     centres = np.ascontiguousarray(corners.mean(axis=1))
     sizes = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
     return _assemble(KERNEL_KINDS[kernel], nodes, faces, geometry, centres, sizes, *quadrature_arrays(quadrature))
-
-
-def compiled_array(array, dtype):
-    """``array`` as the C-contiguous, writeable ``dtype`` array that compiled signatures expect
-    (a copy only when needed; meshes hold read-only arrays)."""
-    return np.require(array, dtype, ["C_CONTIGUOUS", "WRITEABLE", "ALIGNED"])

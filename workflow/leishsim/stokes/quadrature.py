@@ -82,10 +82,3 @@ def duffy_rule(n):
     u, v = np.meshgrid(x, x, indexing="ij")
     weights = np.outer(w, w) * u
     return np.column_stack([u.ravel(), v.ravel()]), weights.ravel()
-
-
-def split_triangle(p):
-    """The four children of a (parametric) triangle p (3, 2) at its edge midpoints, in the
-    order (0, 01, 20), (01, 1, 12), (20, 12, 2), (01, 12, 20): child c keeps corner c."""
-    m01, m12, m20 = (p[0] + p[1]) / 2, (p[1] + p[2]) / 2, (p[2] + p[0]) / 2
-    return [np.array(c) for c in ((p[0], m01, m20), (m01, p[1], m12), (m20, m12, p[2]), (m01, m12, m20))]

@@ -13,8 +13,8 @@ same quadrature decisions, vectorised over the quadrature points of the far elem
 
 import numpy as np
 
-from leishsim.stokes.assembly import element_geometry, quadrature_arrays
-from leishsim.stokes.quadrature import split_triangle
+from leishsim.stokes.assembly import quadrature_arrays
+from leishsim.stokes.surface_integrals import element_geometry, split_triangle
 
 IDENTITY = np.eye(3)
 WALL_REFLECTION = np.diag([-1.0, 1.0, 1.0])

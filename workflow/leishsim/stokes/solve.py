@@ -27,8 +27,9 @@ from numba import njit
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from leishsim.stokes.assembly import element_frame, element_geometry, single_layer_matrix
+from leishsim.stokes.assembly import single_layer_matrix
 from leishsim.stokes.quadrature import triangle_rule
+from leishsim.stokes.surface_integrals import element_geometry, vertex_moments
 
 
 def cross_matrix(r):
@@ -39,32 +40,6 @@ def cross_matrix(r):
     out[..., 1, 0], out[..., 1, 2] = r[..., 2], -r[..., 0]
     out[..., 2, 0], out[..., 2, 1] = -r[..., 1], r[..., 0]
     return out
-
-
-@njit(cache=True, fastmath=False)
-def _vertex_moments(geometry, faces, n_vertices, bary, weights):
-    """∫ λ_a dS, ∫ λ_a y dS and ∫ λ_a n dS for every vertex a: (n,), (n, 3), (n, 3)."""
-    area = np.zeros(n_vertices)
-    position = np.zeros((n_vertices, 3))
-    normal = np.zeros((n_vertices, 3))
-    for e in range(faces.shape[0]):
-        for q in range(weights.shape[0]):
-            xi = bary[q, 1]
-            eta = bary[q, 2]
-            x0, x1, x2, a0, a1, a2 = element_frame(geometry[e], xi, eta)
-            jac = np.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
-            shape = (1.0 - xi - eta, xi, eta)
-            for k in range(3):
-                v = faces[e, k]
-                w = 0.5 * weights[q] * shape[k]
-                area[v] += w * jac
-                position[v, 0] += w * jac * x0
-                position[v, 1] += w * jac * x1
-                position[v, 2] += w * jac * x2
-                normal[v, 0] += w * a0
-                normal[v, 1] += w * a1
-                normal[v, 2] += w * a2
-    return area, position, normal
 
 
 @dataclass(frozen=True)
@@ -96,7 +71,7 @@ class SingleLayer:
         n = len(mesh.vertices)
         matrix = single_layer_matrix(mesh, kernel="blakelet" if wall else "stokeslet", quadrature=quadrature)
         bary, weights = triangle_rule(5)
-        areas, positions, normals = _vertex_moments(geometry, faces, n, bary, weights)
+        areas, positions, normals = vertex_moments(geometry, faces, n, bary, weights)
         unit_normals = normals / np.linalg.norm(normals, axis=1, keepdims=True)
         for part in _parts(faces, n):
             # velocity n̂_c ∫_K q·n dS / |K| at every node c of part K

@@ -22,18 +22,6 @@ def population_summary(beats):
     return pd.DataFrame(rows)
 
 
-def summary_latex(summary):
-    """The Fig. 4a table as a LaTeX tabular: feature, mean ± SD (3 significant figures)."""
-    lines = [r"\begin{tabular}{ll}", r"\hline", r"Feature & Mean ($\pm$ S.D.)\\", r"\hline"]
-    for row in summary.itertuples():
-        unit = r"\si{\hertz}" if row.unit == "Hz" else r"\si{\um}"
-        lines.append(f"{row.feature} & ${row.mean:.3g} \\pm {row.sd:.3g}$ {unit}\\\\")
-    for label, value, _ in LITERATURE_WIDTHS:
-        lines.append(f"{label} & {value:g} \\si{{\\um}} (Wheeler et al.\\ 2011)\\\\")
-    lines += [r"\hline", r"\end{tabular}"]
-    return "\n".join(lines) + "\n"
-
-
 def tracking_accuracy(tracked, truth):
     """Errors of tracked beat parameters against ground truth, one row per condition and feature.
 
