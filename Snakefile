@@ -49,7 +49,7 @@ rule all:
         rules.free_swimming_movie.output,
         rules.drag_difference_table.output,
         rules.configuration_figure.output,
-        phase_plane_figures(),
+        expand(rules.phase_plane_figure.output, plane=PHASE_PLANES),
         rules.phase_plane_summary.output,
         rules.long_time_figure.output,
         rules.beat_plane_alignment_figure.output,

@@ -196,6 +196,9 @@ video:
     low_snr: {photons_per_level: 5.0, read_noise: 3.0}
     defocus: {defocus: 0.5}
   bulk_montage_frames: 6
+  bulk_um_per_px: 0.5  # the montage's lower magnification
+  # the cells the video figures show: Fig. 1's frames and montage, Fig. 4's spectrum and model beat
+  figure_cells: {confined: [cell_000, cell_001], bulk: cell_002, sample: cell_000}
   cells_per_job: 10
 
 # Your own videos, tracked like the synthetic ones: each entry

@@ -34,7 +34,7 @@ def key_numbers(root):
     angle at contact of each cell simulated as itself."""
     from leishsim.analysis.long_time import run_summary
     from leishsim.analysis.runs import swimmer_of
-    from leishsim.io import read_table
+    from leishsim.io import read_table, run_table_path
 
     results = Path(root) / "results"
     numbers = {}
@@ -52,8 +52,7 @@ def key_numbers(root):
         for column in BEAT_COLUMNS:
             numbers[f"beat/{cell['cell']}/{column}"] = cell[column]
     for name in pd.read_csv(results / "tables/long_time.csv")["run"]:  # the run's runs and sweep values
-        folder = "sweeps" if "/" in name else "trajectories"
-        trajectory, provenance = read_table(results / folder / f"{name}.parquet")
+        trajectory, provenance = read_table(run_table_path(name, root=results))
         summary = run_summary(swimmer_of(provenance["parameters"]), trajectory)
         for column in ("outcome", "final_h", "final_theta_over_pi", "final_roll_over_pi", "duration"):
             numbers[f"long_time/{name}/{column}"] = summary[column]

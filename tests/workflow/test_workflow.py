@@ -339,6 +339,12 @@ def test_ill_typed_config_key_is_named_before_any_job(tmp_path):
     assert "Job stats" not in message
 
 
+def test_a_figure_cell_outside_the_population_is_named(tmp_path):
+    message = config_error(tmp_path, {"video": {"population": 3, "figure_cells": {"sample": "cell_007"}}})
+    assert "video.figure_cells names ['cell_007'], not among the video.population = 3" in message
+    assert "Job stats" not in message
+
+
 def test_lint_reports_nothing():
     run = snakemake("--lint", cwd=REPO)
     assert run.returncode == 0, run.stdout + run.stderr

@@ -23,6 +23,16 @@ from leishsim.geometry import TriangleMesh
 PROVENANCE_KEY = b"leishsim"
 
 
+def run_table_path(name, root="results"):
+    """The trajectory file of the long-time run ``name``: ``<root>/trajectories/<name>.parquet``,
+    or for a sweep value, named ``<sweep>/<member>``, ``<root>/sweeps/<sweep>/<member>.parquet``.
+
+    The run summary (``results/tables/long_time.csv``) names its rows the same way; with
+    wildcards for names ("{run}", "{sweep}/{member}") it gives the rules' output patterns.
+    """
+    return f"{root}/{'sweeps' if '/' in name else 'trajectories'}/{name}.parquet"
+
+
 def provenance(parameters):
     """Provenance record: package version, the parameters and their SHA-256 (of sorted JSON)."""
     canonical = json.dumps(parameters, sort_keys=True, separators=(",", ":"), default=str)

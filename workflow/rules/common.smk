@@ -5,13 +5,17 @@ from pathlib import Path
 
 from leishsim.analysis.run_spec import RunSpec, step_check_runs
 from leishsim.import_closure import import_closure
+from leishsim.io import run_table_path
 
 REPOSITORY = Path(workflow.basedir)
 PACKAGE = REPOSITORY / "workflow" / "leishsim"
 
 # Jobs import the package of this checkout, also when run in a conda environment
 # or from a copy of the workflow; Numba keeps its cache out of the source tree.
-# These are set here, not required of the user, hence no envvars directive.
+# These are set here, not required of the user, hence no envvars directive. The conda
+# environment does not install the package (pip -e .): Snakemake keys environments on
+# the file's content, so every checkout and copy would share one, and import the code of
+# whichever created it.
 os.environ.update(
     PYTHONPATH=os.pathsep.join(
         p for p in (str(REPOSITORY / "workflow"), os.environ.get("PYTHONPATH")) if p
@@ -40,7 +44,6 @@ RESULTS_POPULATION = "7. Beyond the study: each tracked cell simulated as itself
 # The video products (video.smk): the synthetic population's cells per imaging condition,
 # and the users' own videos from the config.
 USER_VIDEOS = {video["name"]: video for video in config["videos"]}
-SAMPLE_CELL = "results/tracking/default/cell_000"
 CONDITION_PATTERN = "|".join(config["video"]["conditions"])
 POPULATION_RUNS = config["population_runs"]
 
@@ -49,6 +52,14 @@ def population(condition):
     video = config["video"]
     size = video["population"] if condition == "default" else video["degraded_population"]
     return [f"cell_{k:03d}" for k in range(size)]
+
+
+FIGURE_CELLS = config["video"]["figure_cells"]
+_outside = sorted({*FIGURE_CELLS["confined"], FIGURE_CELLS["bulk"], FIGURE_CELLS["sample"]} - set(population("default")))
+if _outside:
+    raise ValueError(f"config video.figure_cells names {_outside}, not among the video.population = "
+                     f"{config['video']['population']} default-condition cells")
+SAMPLE_CELL = f"results/tracking/default/{FIGURE_CELLS['sample']}"
 
 
 def video_batches(condition):
@@ -84,16 +95,12 @@ PLANE_PATTERN = "|".join(PHASE_PLANES)
 
 def phase_plane_chunks(wildcards):
     points = PHASE_PLANES[wildcards.plane]["theta_over_pi"]["points"]
-    return [f"results/phase_planes/{wildcards.plane}/theta_{k:03d}.parquet" for k in range(points)]
+    return expand(rules.phase_plane_chunk.output[0], plane=wildcards.plane, theta_index=[f"{k:03d}" for k in range(points)])
 
 
 def plane_grid(plane):
     """The keys of a plane that its field depends on (not its title or trajectory starts)."""
     return {key: PHASE_PLANES[plane][key] for key in ("mode", "body_volume_factor", "h", "theta_over_pi")}
-
-
-def phase_plane_figures():
-    return [f"results/figures/phase_plane_{plane}.pdf" for plane in PHASE_PLANES]
 
 
 # Long-time runs and sweeps (trajectories.smk, sweeps.smk): one job per run and per sweep
@@ -124,8 +131,13 @@ for check in STEP_CHECKS:
     step_check_runs(LONG_TIME_RUNS, **check)
 
 
+def sweep_member_names(sweep):
+    """The run names of a sweep's values, "<sweep>/<member>" (see run_table_path)."""
+    return [f"{sweep}/{k:03d}" for k in range(len(SWEEP_RUNS[sweep]))]
+
+
 def sweep_members(sweep):
-    return [f"results/sweeps/{sweep}/{k:03d}.parquet" for k in range(len(SWEEP_RUNS[sweep]))]
+    return [run_table_path(name) for name in sweep_member_names(sweep)]
 
 
 def long_time_specs(names):
@@ -138,4 +150,4 @@ def long_time_specs(names):
 
 def long_time_runs(names):
     """The trajectory files of the named runs."""
-    return [f"results/trajectories/{name}.parquet" for name in long_time_specs(names)]
+    return [run_table_path(name) for name in long_time_specs(names)]

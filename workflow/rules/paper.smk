@@ -12,17 +12,17 @@ if not HAVE_TEX:
 # The tables whose cells the manuscript reads, with the columns that name their rows (the
 # solver's table lists the flagellum at each mesh of validation.tube_resolutions).
 PAPER_TABLES = {
-    "beat": ("results/tables/beat_parameters.csv", ["column"]),
-    "tracking": ("results/tables/tracking_accuracy.csv", ["condition", "feature"]),
-    "solver": ("results/tables/solver_validation.csv", ["case", "quantity", "elements"]),
-    "drag": ("results/tables/drag_difference.csv", ["elements", "part", "h", "theta_over_pi", "body_length"]),
-    "drag_comparison": ("results/tables/drag_difference_comparison.csv", ["elements", "part"]),
-    "phase_planes": ("results/tables/phase_planes.csv", ["plane"]),
-    "long_time": ("results/tables/long_time.csv", ["run"]),
-    "sweep_ends": ("results/tables/sweep_ends.csv", ["sweep", "end"]),
-    "step_check": ("results/tables/long_time_step_check.csv", ["production"]),
-    "near_contact": ("results/tables/near_contact_convergence.csv", ["mode", "theta_over_pi", "roll_over_pi", "gap", "rate"]),
-    "roll_rates": ("results/trajectories/beat_plane_roll_rates.parquet", ["run", "theta_over_pi", "h"]),
+    "beat": (rules.beat_parameters_table.output.csv, ["column"]),
+    "tracking": (rules.tracking_accuracy.output[0], ["condition", "feature"]),
+    "solver": (rules.solver_validation_table.output[0], ["case", "quantity", "elements"]),
+    "drag": (rules.drag_difference_table.output.csv, ["elements", "part", "h", "theta_over_pi", "body_length"]),
+    "drag_comparison": (rules.drag_difference_table.output.comparison, ["elements", "part"]),
+    "phase_planes": (rules.phase_plane_summary.output[0], ["plane"]),
+    "long_time": (rules.long_time_summary.output.csv, ["run"]),
+    "sweep_ends": (rules.long_time_summary.output.sweep_ends, ["sweep", "end"]),
+    "step_check": (rules.long_time_summary.output.step_check, ["production"]),
+    "near_contact": (rules.near_contact_table.output[0], ["mode", "theta_over_pi", "roll_over_pi", "gap", "rate"]),
+    "roll_rates": (rules.beat_plane_roll_rates.output[0], ["run", "theta_over_pi", "h"]),
     "population": (rules.population_behaviour_table.output.summary, ["quantity"]),
 }
 PAPER_FIGURES = [
@@ -33,7 +33,7 @@ PAPER_FIGURES = [
     rules.configuration_figure.output[0],
     rules.solver_convergence_figure.output[0],
     rules.beat_plane_alignment_figure.output[0],
-    *phase_plane_figures(),
+    *expand(rules.phase_plane_figure.output[0], plane=PHASE_PLANES),
     rules.long_time_figure.output[0],
     rules.pusher_near_wall_figure.output[0],
     *expand(rules.sweep_figure.output[0], sweep=SWEEPS),

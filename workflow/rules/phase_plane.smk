@@ -5,14 +5,14 @@
 
 wildcard_constraints:
     plane=PLANE_PATTERN,
-    column=r"\d{3}",
+    theta_index=r"\d{3}",
 
 
 rule phase_plane_chunk:
     input:
         sources=script_sources("phase_plane_chunk.py"),
     output:
-        "results/phase_planes/{plane}/theta_{column}.parquet",
+        "results/phase_planes/{plane}/theta_{theta_index}.parquet",
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
@@ -21,19 +21,19 @@ rule phase_plane_chunk:
         contact_gap=config["phase_planes"]["contact_gap"],
     threads: 1
     log:
-        "results/logs/phase_planes/{plane}/theta_{column}.log",
+        "results/logs/phase_planes/{plane}/theta_{theta_index}.log",
     benchmark:
-        "results/benchmarks/phase_planes/{plane}/theta_{column}.tsv"
+        "results/benchmarks/phase_planes/{plane}/theta_{theta_index}.tsv"
     conda:
         "../../envs/leishsim.yaml"
     script:
         "../scripts/phase_plane_chunk.py"
 
 
-rule phase_plane:
+rule phase_plane_field:
     input:
         chunks=phase_plane_chunks,
-        sources=script_sources("phase_plane_merge.py"),
+        sources=script_sources("phase_plane_field.py"),
     output:
         "results/phase_planes/{plane}.parquet",
     log:
@@ -41,12 +41,12 @@ rule phase_plane:
     conda:
         "../../envs/leishsim.yaml"
     script:
-        "../scripts/phase_plane_merge.py"
+        "../scripts/phase_plane_field.py"
 
 
 rule phase_portrait:
     input:
-        field=rules.phase_plane.output[0],
+        field=rules.phase_plane_field.output[0],
         sources=script_sources("phase_portrait.py"),
     output:
         trajectories="results/phase_planes/{plane}_trajectories.parquet",
@@ -65,7 +65,7 @@ rule phase_portrait:
 
 rule phase_plane_figure:
     input:
-        field=rules.phase_plane.output[0],
+        field=rules.phase_plane_field.output[0],
         trajectories=rules.phase_portrait.output.trajectories,
         fixed_points=rules.phase_portrait.output.fixed_points,
         sources=script_sources("phase_plane_figure.py"),
@@ -88,7 +88,7 @@ rule phase_plane_figure:
 
 rule phase_plane_summary:
     input:
-        fields=expand(rules.phase_plane.output[0], plane=PHASE_PLANES),
+        fields=expand(rules.phase_plane_field.output[0], plane=PHASE_PLANES),
         trajectories=expand(rules.phase_portrait.output.trajectories, plane=PHASE_PLANES),
         fixed_points=expand(rules.phase_portrait.output.fixed_points, plane=PHASE_PLANES),
         sources=script_sources("phase_plane_summary.py"),

@@ -10,12 +10,12 @@ rule sweep_member:
     input:
         sources=script_sources("long_time_run.py"),
     output:
-        "results/sweeps/{sweep}/{member}.parquet",
+        run_table_path("{sweep}/{member}"),
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
         run=lambda wildcards: SWEEP_RUNS[wildcards.sweep][int(wildcards.member)].as_config(),
-        checkpoint="results/checkpoints/sweeps/{sweep}/{member}.parquet",
+        checkpoint=run_table_path("{sweep}/{member}", root="results/checkpoints"),
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
     threads: 1
     log:

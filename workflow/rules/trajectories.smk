@@ -54,12 +54,12 @@ rule long_time_run:
     input:
         sources=script_sources("long_time_run.py"),
     output:
-        "results/trajectories/{run}.parquet",
+        run_table_path("{run}"),
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
         run=lambda wildcards: LONG_TIME_RUNS[wildcards.run].as_config(),
-        checkpoint="results/checkpoints/trajectories/{run}.parquet",
+        checkpoint=run_table_path("{run}", root="results/checkpoints"),
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
     threads: 1
     log:
@@ -202,6 +202,7 @@ rule long_time_summary:
             category=APPENDIX_MORPHOLOGY,
         ),
     params:
+        names=[*LONG_TIME_RUNS, *(name for sweep in SWEEPS for name in sweep_member_names(sweep))],
         sweep_parameters={sweep: settings["parameter"] for sweep, settings in SWEEPS.items()},
         step_checks=STEP_CHECKS,
     log:

@@ -171,7 +171,7 @@ rule model_beat_figure:
 
 rule video_frames_figure:
     input:
-        confined=["results/videos/default/cell_000.avi", "results/videos/default/cell_001.avi"],
+        confined=[f"results/videos/default/{cell}.avi" for cell in FIGURE_CELLS["confined"]],
         sources=script_sources("video_frames_figure.py"),
     output:
         report(

@@ -393,6 +393,28 @@ properties:
         type: integer
         minimum: 1
         default: 10
+      figure_cells:
+        description: >
+          The default-condition cells that the video figures show: Fig. 1's two confined
+          frames (confined), its dark-field bulk montage (bulk), and Fig. 4's spectrum and
+          model beat (sample). Each must be one of the population's cells.
+        type: object
+        additionalProperties: false
+        properties:
+          confined:
+            type: array
+            items: {type: string, pattern: "^cell_[0-9]{3}$"}
+            minItems: 2
+            maxItems: 2
+            default: [cell_000, cell_001]
+          bulk: {type: string, pattern: "^cell_[0-9]{3}$", default: cell_002}
+          sample: {type: string, pattern: "^cell_[0-9]{3}$", default: cell_000}
+        default: {confined: [cell_000, cell_001], bulk: cell_002, sample: cell_000}
+      bulk_um_per_px:
+        description: Pixel size (µm) of Fig. 1's dark-field montage, a lower magnification than the videos'.
+        type: number
+        exclusiveMinimum: 0
+        default: 0.5
   videos:
     description: Users' own videos, each tracked and analysed like the synthetic ones.
     type: array

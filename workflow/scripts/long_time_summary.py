@@ -14,10 +14,9 @@ from leishsim.runtime import snakemake_job
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     rows, trajectories = [], {}
-    for path in [*snakemake.input.runs, *snakemake.input.sweeps]:
+    for name, path in zip(snakemake.params.names, [*snakemake.input.runs, *snakemake.input.sweeps], strict=True):
         trajectory, provenance = read_table(path)
         parameters = provenance["parameters"]
-        name = Path(path).stem if "sweeps" not in Path(path).parts else f"{Path(path).parent.name}/{Path(path).stem}"
         cell = swimmer_of(parameters)
         trajectories[name] = trajectory, cell
         spec = RunSpec.from_config(parameters["run"]).as_config()

@@ -9,7 +9,7 @@ from leishsim.runtime import snakemake_job
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params
     plane = params.plane
-    theta = np.pi * grid_values(plane["theta_over_pi"])[int(snakemake.wildcards.column)]
+    theta = np.pi * grid_values(plane["theta_over_pi"])[int(snakemake.wildcards.theta_index)]
     cell = plane_swimmer(params.swimmer, params.beat, plane)
     column = phase_plane_chunk(cell, grid_values(plane["h"]), theta, n_phases=params.n_phases,
                                contact_gap=params.contact_gap)
