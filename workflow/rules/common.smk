@@ -48,6 +48,20 @@ CONDITION_PATTERN = "|".join(config["video"]["conditions"])
 POPULATION_RUNS = config["population_runs"]
 
 
+def synthetic_video(condition, cell, product="video"):
+    """A synthetic video (product "video", .avi) or its ground truth ("truth", parquet)."""
+    return f"results/videos/{condition}/{cell}" + (".avi" if product == "video" else f"_{product}.parquet")
+
+
+def tracking_file(source, cell, product):
+    """A tracked cell's table: ``product`` beat, waveform, spectrum or fits; ``source`` an
+    imaging condition or "user" (wildcards in braces give the rules' patterns)."""
+    return f"results/tracking/{source}/{cell}_{product}.parquet"
+
+
+TRACKING_PRODUCTS = {"beats": "beat", "waveforms": "waveform", "spectra": "spectrum", "fits": "fits"}
+
+
 def population(condition):
     video = config["video"]
     size = video["population"] if condition == "default" else video["degraded_population"]
@@ -59,7 +73,6 @@ _outside = sorted({*FIGURE_CELLS["confined"], FIGURE_CELLS["bulk"], FIGURE_CELLS
 if _outside:
     raise ValueError(f"config video.figure_cells names {_outside}, not among the video.population = "
                      f"{config['video']['population']} default-condition cells")
-SAMPLE_CELL = f"results/tracking/default/{FIGURE_CELLS['sample']}"
 
 
 def video_batches(condition):
@@ -81,11 +94,11 @@ def population_sample():
 
 
 def tracked(condition):
-    return [f"results/tracking/{condition}/{cell}_beat.parquet" for cell in population(condition)]
+    return [tracking_file(condition, cell, "beat") for cell in population(condition)]
 
 
 def truths(condition):
-    return [f"results/videos/{condition}/{cell}_truth.parquet" for cell in population(condition)]
+    return [synthetic_video(condition, cell, "truth") for cell in population(condition)]
 
 
 # The phase planes (phase_plane.smk): one chunk job per angle of each plane's grid.

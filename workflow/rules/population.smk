@@ -9,7 +9,7 @@ wildcard_constraints:
 
 rule population_cell:
     input:
-        beat="results/tracking/{source}/{cell}_beat.parquet",
+        beat=tracking_file("{source}", "{cell}", "beat"),
         sources=script_sources("population_cell.py"),
     output:
         row="results/population/{source}/{cell}.parquet",

@@ -13,8 +13,8 @@ for condition in config["video"]["conditions"]:
             input:
                 sources=script_sources("synthesise_video.py"),
             output:
-                videos=[f"results/videos/{condition}/{cell}.avi" for cell in cells],
-                truths=[f"results/videos/{condition}/{cell}_truth.parquet" for cell in cells],
+                videos=[synthetic_video(condition, cell) for cell in cells],
+                truths=[synthetic_video(condition, cell, "truth") for cell in cells],
             params:
                 video=config["video"],
                 condition=condition,
@@ -30,14 +30,12 @@ for condition in config["video"]["conditions"]:
             name:
                 f"track_videos_{condition}_{batch:03d}"
             input:
-                videos=[f"results/videos/{condition}/{cell}.avi" for cell in cells],
-                truths=[f"results/videos/{condition}/{cell}_truth.parquet" for cell in cells],
+                videos=[synthetic_video(condition, cell) for cell in cells],
+                truths=[synthetic_video(condition, cell, "truth") for cell in cells],
                 sources=script_sources("track_video.py"),
             output:
-                beats=[f"results/tracking/{condition}/{cell}_beat.parquet" for cell in cells],
-                waveforms=[f"results/tracking/{condition}/{cell}_waveform.parquet" for cell in cells],
-                spectra=[f"results/tracking/{condition}/{cell}_spectrum.parquet" for cell in cells],
-                fits=[f"results/tracking/{condition}/{cell}_fits.parquet" for cell in cells],
+                **{name: [tracking_file(condition, cell, product) for cell in cells]
+                   for name, product in TRACKING_PRODUCTS.items()},
             params:
                 condition=condition,
                 names=cells,
@@ -54,10 +52,7 @@ rule track_user_video:
         videos=lambda wildcards: [USER_VIDEOS[wildcards.name]["path"]],
         sources=script_sources("track_video.py"),
     output:
-        beats=["results/tracking/user/{name}_beat.parquet"],
-        waveforms=["results/tracking/user/{name}_waveform.parquet"],
-        spectra=["results/tracking/user/{name}_spectrum.parquet"],
-        fits=["results/tracking/user/{name}_fits.parquet"],
+        **{name: [tracking_file("user", "{name}", product)] for name, product in TRACKING_PRODUCTS.items()},
     params:
         video=lambda wildcards: USER_VIDEOS[wildcards.name],
         names=lambda wildcards: [wildcards.name],
@@ -71,7 +66,7 @@ rule track_user_video:
 
 rule user_videos_table:
     input:
-        tracked=[f"results/tracking/user/{name}_beat.parquet" for name in USER_VIDEOS],
+        tracked=[tracking_file("user", name, "beat") for name in USER_VIDEOS],
         sources=script_sources("user_videos_table.py"),
     output:
         report(
@@ -129,8 +124,8 @@ rule tracking_accuracy:
 
 rule fourier_spectrum_figure:
     input:
-        spectrum=f"{SAMPLE_CELL}_spectrum.parquet",
-        beat=f"{SAMPLE_CELL}_beat.parquet",
+        spectrum=tracking_file("default", FIGURE_CELLS["sample"], "spectrum"),
+        beat=tracking_file("default", FIGURE_CELLS["sample"], "beat"),
         sources=script_sources("fourier_spectrum_figure.py"),
     output:
         report(
@@ -150,8 +145,8 @@ rule fourier_spectrum_figure:
 
 rule model_beat_figure:
     input:
-        waveform=f"{SAMPLE_CELL}_waveform.parquet",
-        fits=f"{SAMPLE_CELL}_fits.parquet",
+        waveform=tracking_file("default", FIGURE_CELLS["sample"], "waveform"),
+        fits=tracking_file("default", FIGURE_CELLS["sample"], "fits"),
         sources=script_sources("model_beat_figure.py"),
     output:
         report(
@@ -171,7 +166,7 @@ rule model_beat_figure:
 
 rule video_frames_figure:
     input:
-        confined=[f"results/videos/default/{cell}.avi" for cell in FIGURE_CELLS["confined"]],
+        confined=[synthetic_video("default", cell) for cell in FIGURE_CELLS["confined"]],
         sources=script_sources("video_frames_figure.py"),
     output:
         report(
