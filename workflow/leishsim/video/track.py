@@ -466,8 +466,8 @@ def _resample(points, step_px):
     its arclength (interpolating, not smoothing: smoothing would cut the sharp crests).
 
     Points closer than ``_MIN_KNOT_SPACING_PX`` to the previous knot are left out (the last
-    point is kept in place of its predecessor): such knots carry no shape, but where the
-    path turns between them the spline overshoots without bound.
+    point is kept in place of its predecessor): such knots carry no shape, and where the
+    path turns between them the spline's slope grows as their spacing shrinks.
     """
     knots = [0]
     for index in range(1, len(points)):
