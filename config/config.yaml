@@ -31,6 +31,7 @@ drag_difference:
   elements: [curved, flat]
 
 phase_planes:
+  thetas_per_job: 7  # three jobs a plane; 1 on a cluster
   n_phases: 16
   contact_gap: 0.001
   trajectory_duration: 200.0
@@ -237,6 +238,7 @@ validation:
     flagellum_meshes: [[6, 25, 1], [12, 49, 2], [18, 73, 3], [24, 97, 4], [30, 121, 5]]
     refined_quadrature: {near_factor: 2.0, max_depth: 9, far_factor: 8.0, joint_factor: 16.0}
     n_phases: 8
+    refine_below_gap: 0.05  # the phases that nearly touch; the others on the first three meshes
     tolerance: 0.01
 
 figures:

@@ -13,6 +13,7 @@ free_swimming:
   steps_per_beat: 8
 
 phase_planes:
+  thetas_per_job: 2  # 3 angles: a chunk of two and one of one
   n_phases: 4
   contact_gap: 0.001
   trajectory_duration: 20.0

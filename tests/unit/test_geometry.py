@@ -592,3 +592,31 @@ TIGHT_ARC = [[0.1 * np.cos(u), 0.1 * np.sin(u), 0.0] for u in np.linspace(0, 1.5
 def test_invalid_input_raises(build, message):
     with pytest.raises(ValueError, match=message):
         build()
+
+
+@pytest.mark.parametrize("knots", [2, 3, 4, 7, 60])
+def test_not_a_knot_spline_is_scipys(knots):
+    """The tube's own spline against SciPy's CubicSpline (not-a-knot ends by default): values,
+    first and second derivatives inside and beyond the knots, to round-off."""
+    from leishsim.geometry.tube import NotAKnotSpline
+
+    rng = np.random.default_rng(knots)
+    x, y = np.cumsum(rng.random(knots) + 0.1), rng.standard_normal((knots, 3))
+    t = np.linspace(x[0] - 0.2, x[-1] + 0.2, 301)
+    ours, scipys = NotAKnotSpline(x, y), CubicSpline(x, y, axis=0)
+    for derivative in range(3):
+        reference = scipys(t, derivative)
+        scale = max(np.abs(reference).max(), 1.0)
+        assert np.abs(ours(t, derivative) - reference).max() < 1e-13 * scale
+
+
+def test_not_a_knot_spline_reproduces_a_cubic():
+    from leishsim.geometry.tube import NotAKnotSpline
+
+    x = np.array([0.0, 0.3, 1.0, 1.2, 2.5])
+    cubic = np.stack([1 - 2 * x + 0.5 * x**3, x**2], axis=1)
+    t = np.linspace(-0.5, 3.0, 41)
+    np.testing.assert_allclose(NotAKnotSpline(x, cubic)(t), np.stack([1 - 2 * t + 0.5 * t**3, t**2], axis=1),
+                               atol=1e-12)
+    with pytest.raises(ValueError, match="increasing knots"):
+        NotAKnotSpline([0.0, 0.0, 1.0], np.zeros((3, 2)))

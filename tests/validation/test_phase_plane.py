@@ -4,8 +4,8 @@
 import numpy as np
 import pytest
 
-from leishsim.analysis.phase_plane import (averaging_error, beat_averaged_velocity, contact_height,
-                                           phase_plane_chunk, phase_velocities, plane_swimmer)
+from leishsim.analysis.phase_plane import (COLUMNS, averaging_error, beat_averaged_velocity, contact_height,
+                                           phase_plane_chunk, phase_velocities, plane_swimmer, time_reversed)
 from leishsim.dynamics import instantaneous_velocity
 from leishsim.dynamics.velocity import lab_mesh, minimum_gap
 from leishsim.swimmer.frames import planar_configuration
@@ -26,6 +26,40 @@ def test_pusher_field_is_the_reversed_puller(h, theta):
     pusher = np.array(beat_averaged_velocity(PUSHER, h, theta, n_phases=8))
     scale = np.abs(phase_velocities(PULLER, h, theta, n_phases=8)).max()
     assert np.max(np.abs(pusher + puller)) < 1e-9 * scale
+
+
+def test_a_derived_pusher_column_is_the_solved_one():
+    """What the workflow derives (:func:`time_reversed` of the puller's chunk) against the
+    pusher's chunk solved from its own beat, over two angles, one height masked: the same
+    mask, gaps and averaging errors, and F, G to the round-off of the phase differences."""
+    edge = contact_height(PULLER, 0.5 * np.pi, n_phases=16)
+    heights, thetas = [edge - 0.05, 1.2], [0.35 * np.pi, 0.5 * np.pi]
+    derived = time_reversed(phase_plane_chunk(PULLER, heights, thetas, n_phases=4, contact_gap=1e-3))
+    solved = phase_plane_chunk(PUSHER, heights, thetas, n_phases=4, contact_gap=1e-3)
+    assert list(derived.columns) == list(solved.columns) == list(COLUMNS) and len(solved) == 4
+    assert derived["masked"].tolist() == solved["masked"].tolist() == [True, False, True, False]
+    np.testing.assert_allclose(derived[["h", "theta", "min_gap"]], solved[["h", "theta", "min_gap"]],
+                               rtol=0, atol=1e-12)
+    computed = ~solved["masked"]
+    scale = np.abs(solved.loc[computed, ["hdot", "thetadot"]].to_numpy()).max()
+    for column in ("hdot", "thetadot", "hdot_error", "thetadot_error"):
+        assert np.max(np.abs(derived.loc[computed, column] - solved.loc[computed, column])) < 1e-9 * scale
+
+
+def test_plane_chunks_and_time_reversal_twins():
+    from leishsim.analysis.phase_plane import theta_chunks, time_reversal_sources
+
+    assert theta_chunks(21, 7) == [list(range(0, 7)), list(range(7, 14)), list(range(14, 21))]
+    assert theta_chunks(3, 2) == [[0, 1], [2]] and theta_chunks(2, 5) == [[0, 1]]
+    with pytest.raises(ValueError, match="thetas_per_job"):
+        theta_chunks(3, 0)
+    grid = {"h": {"start": 0.3, "stop": 3.0, "points": 19}, "theta_over_pi": {"start": 0.0, "stop": 1.0, "points": 21}}
+    planes = {"puller": {"mode": "puller", "body_volume_factor": 1.0, **grid},
+              "pusher": {"mode": "pusher", "body_volume_factor": 1.0, **grid},
+              "small_pusher": {"mode": "pusher", "body_volume_factor": 0.01, **grid},  # no puller twin
+              "coarse_pusher": {"mode": "pusher", "body_volume_factor": 1.0, **grid,
+                                "h": {"start": 0.3, "stop": 3.0, "points": 10}}}
+    assert time_reversal_sources(planes) == {"pusher": "puller"}
 
 
 @pytest.mark.parametrize("h, theta", [(0.9, 0.35 * np.pi), (1.6, 0.8 * np.pi)])

@@ -51,8 +51,8 @@ def test_one_figure_builds_only_what_it_needs(tmp_path):
     root = copy_workflow(tmp_path)
     run = snakemake("results/figures/phase_plane_puller.pdf", "-n", "--configfile", "config/quick.yaml", cwd=root)
     assert run.returncode == 0, run.stderr[-4000:]
-    points = 3  # the quick puller plane's θ grid
-    assert job_counts(run.stdout + run.stderr) == {"phase_plane_chunk": points, "phase_plane_field": 1,
+    chunks = 2  # the quick puller plane's 3 angles, thetas_per_job 2
+    assert job_counts(run.stdout + run.stderr) == {"phase_plane_chunk": chunks, "phase_plane_field": 1,
                                                     "phase_portrait": 1, "phase_plane_figure": 1}
 
 

@@ -25,7 +25,7 @@ def test_phase_plane_chunks_run_through_slurm(quick_run, tmp_path):
     assert run.returncode == 0, run.stderr[-4000:]
     output = run.stdout + run.stderr
     assert "has been submitted with SLURM jobid" in output
-    assert job_counts(output)["phase_plane_chunk"] == 3
+    assert job_counts(output)["phase_plane_chunk"] == 2  # 3 angles, thetas_per_job 2
     cluster, local = read_table(root / target)[0], read_table(quick_run / target)[0]
     numeric = local.select_dtypes("number").columns
     np.testing.assert_allclose(cluster[numeric].to_numpy(), local[numeric].to_numpy(), rtol=1e-12, atol=1e-15)

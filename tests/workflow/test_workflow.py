@@ -82,18 +82,22 @@ def test_report_groups_every_figure_and_table_by_section(quick_run):
         assert product in html
 
 
-def test_pusher_plane_is_the_reversed_puller_plane(quick_run):
-    """Computed from its own beat in its own jobs, the pusher's field is the puller's negated,
-    to the round-off of the phase differences relative to the instantaneous velocities,
-    which are O(1) in these units (speed ≈ 1.6, rotation rate ≈ 2.4): 1e-9 absolute."""
+def test_pusher_planes_are_derived_from_their_puller_twins(quick_run):
+    """The pusher planes share the puller planes' bodies and grids, so they are derived, not
+    solved: the puller's field negated (tests/validation/test_phase_plane.py checks the
+    identity on points solved from both beats), with the source in the provenance."""
     from leishsim.io import read_table
 
     for puller, pusher in (("puller", "pusher"), ("reduced_puller", "reduced_pusher")):
-        pulling = read_table(quick_run / f"results/phase_planes/{puller}.parquet")[0]
-        pushing = read_table(quick_run / f"results/phase_planes/{pusher}.parquet")[0]
+        pulling, source = read_table(quick_run / f"results/phase_planes/{puller}.parquet")
+        pushing, provenance = read_table(quick_run / f"results/phase_planes/{pusher}.parquet")
+        assert provenance["parameters"]["time_reversed_from"] == {"plane": puller,
+                                                                  "parameters_sha256": source["parameters_sha256"]}
+        assert provenance["parameters"]["plane"]["mode"] == "pusher"
         assert (pulling["masked"] == pushing["masked"]).all() and (~pulling["masked"]).any()
         for column in ("hdot", "thetadot"):
-            assert (pulling[column] + pushing[column]).abs().max() < 1e-9
+            assert (pulling[column] == -pushing[column]).sum() == (~pulling["masked"]).sum()
+        assert not (quick_run / f"results/phase_planes/{pusher}").exists()  # no chunk job of its own
 
 
 def test_drag_table_marks_cells_through_the_wall(quick_run):

@@ -7,13 +7,16 @@ import traceback
 
 
 def configure_threads(threads):
-    """Run Numba's parallel loops and OpenCV on ``threads`` threads (≥ 1)."""
-    import cv2
+    """Run Numba's parallel loops, and OpenCV's where the job's modules use it, on
+    ``threads`` threads (≥ 1). OpenCV is not imported for a job that does not use it (a
+    quarter of a second of every solver job's start-up); the package's modules that use
+    it import it at their top, before a script enters :func:`snakemake_job`."""
     import numba
 
     threads = max(1, int(threads))
     numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
-    cv2.setNumThreads(threads)
+    if "cv2" in sys.modules:
+        sys.modules["cv2"].setNumThreads(threads)
 
 
 @contextlib.contextmanager

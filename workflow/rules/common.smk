@@ -3,6 +3,7 @@
 import os
 from pathlib import Path
 
+from leishsim.analysis.phase_plane import FIELD_KEYS, theta_chunks, time_reversal_sources
 from leishsim.analysis.run_spec import RunSpec, step_check_runs
 from leishsim.import_closure import import_closure
 from leishsim.io import run_table_path
@@ -101,19 +102,29 @@ def truths(condition):
     return [synthetic_video(condition, cell, "truth") for cell in population(condition)]
 
 
-# The phase planes (phase_plane.smk): one chunk job per angle of each plane's grid.
+# The phase planes (phase_plane.smk): a pusher plane with a puller twin (the same body and
+# grids) is that plane time-reversed, derived rather than computed; every other plane is
+# computed in chunk jobs of phase_planes.thetas_per_job angles.
 PHASE_PLANES = config["phase_planes"]["planes"]
 PLANE_PATTERN = "|".join(PHASE_PLANES)
+REVERSED_PLANES = time_reversal_sources(PHASE_PLANES)
+COMPUTED_PLANE_PATTERN = "|".join(plane for plane in PHASE_PLANES if plane not in REVERSED_PLANES)
+REVERSED_PLANE_PATTERN = "|".join(REVERSED_PLANES) or "(?!)"
+
+
+def plane_chunks(plane):
+    """The θ-grid indices of each of a computed plane's chunk jobs."""
+    return theta_chunks(PHASE_PLANES[plane]["theta_over_pi"]["points"], config["phase_planes"]["thetas_per_job"])
 
 
 def phase_plane_chunks(wildcards):
-    points = PHASE_PLANES[wildcards.plane]["theta_over_pi"]["points"]
-    return expand(rules.phase_plane_chunk.output[0], plane=wildcards.plane, theta_index=[f"{k:03d}" for k in range(points)])
+    chunks = range(len(plane_chunks(wildcards.plane)))
+    return expand(rules.phase_plane_chunk.output[0], plane=wildcards.plane, chunk=[f"{k:03d}" for k in chunks])
 
 
 def plane_grid(plane):
     """The keys of a plane that its field depends on (not its title or trajectory starts)."""
-    return {key: PHASE_PLANES[plane][key] for key in ("mode", "body_volume_factor", "h", "theta_over_pi")}
+    return {key: PHASE_PLANES[plane][key] for key in FIELD_KEYS}
 
 
 # Long-time runs and sweeps (trajectories.smk, sweeps.smk): one job per run and per sweep

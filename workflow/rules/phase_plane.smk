@@ -1,29 +1,33 @@
 # Beat-averaged phase planes of the puller and the pusher, full-size and reduced body
-# (issue 6: Figs. 6 and 7, §3.4). Each plane's grid is computed one angle per job, so
-# that --cores N or a cluster executor spreads the work; a rule merges the chunks.
+# (issue 6: Figs. 6 and 7, §3.4). Each computed plane's grid is split into chunk jobs of
+# phase_planes.thetas_per_job angles, so that --cores N or a cluster executor spreads the
+# work; a rule merges the chunks. A pusher plane with a puller twin is derived from it.
 
 
 wildcard_constraints:
     plane=PLANE_PATTERN,
-    theta_index=r"\d{3}",
+    chunk=r"\d{3}",
 
 
 rule phase_plane_chunk:
     input:
         sources=script_sources("phase_plane_chunk.py"),
     output:
-        "results/phase_planes/{plane}/theta_{theta_index}.parquet",
+        "results/phase_planes/{plane}/chunk_{chunk}.parquet",
+    wildcard_constraints:
+        plane=COMPUTED_PLANE_PATTERN,
     params:
         swimmer=config["swimmer"],
         beat=config["beat"],
         plane=lambda wildcards: plane_grid(wildcards.plane),
+        theta_indices=lambda wildcards: plane_chunks(wildcards.plane)[int(wildcards.chunk)],
         n_phases=config["phase_planes"]["n_phases"],
         contact_gap=config["phase_planes"]["contact_gap"],
     threads: 1
     log:
-        "results/logs/phase_planes/{plane}/theta_{theta_index}.log",
+        "results/logs/phase_planes/{plane}/chunk_{chunk}.log",
     benchmark:
-        "results/benchmarks/phase_planes/{plane}/theta_{theta_index}.tsv"
+        "results/benchmarks/phase_planes/{plane}/chunk_{chunk}.tsv"
     conda:
         "../../envs/leishsim.yaml"
     script:
@@ -36,12 +40,33 @@ rule phase_plane_field:
         sources=script_sources("phase_plane_field.py"),
     output:
         "results/phase_planes/{plane}.parquet",
+    wildcard_constraints:
+        plane=COMPUTED_PLANE_PATTERN,
     log:
         "results/logs/phase_planes/{plane}.log",
     conda:
         "../../envs/leishsim.yaml"
     script:
         "../scripts/phase_plane_field.py"
+
+
+rule phase_plane_time_reversed:
+    input:
+        source=lambda wildcards: rules.phase_plane_field.output[0].format(plane=REVERSED_PLANES[wildcards.plane]),
+        sources=script_sources("phase_plane_time_reversed.py"),
+    output:
+        "results/phase_planes/{plane}.parquet",
+    wildcard_constraints:
+        plane=REVERSED_PLANE_PATTERN,
+    params:
+        plane=lambda wildcards: plane_grid(wildcards.plane),
+        source=lambda wildcards: REVERSED_PLANES[wildcards.plane],
+    log:
+        "results/logs/phase_planes/{plane}.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/phase_plane_time_reversed.py"
 
 
 rule phase_portrait:

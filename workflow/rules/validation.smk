@@ -97,6 +97,7 @@ rule near_contact_configuration:
         flagellum_meshes=NEAR_CONTACT["flagellum_meshes"],
         refined_quadrature=NEAR_CONTACT["refined_quadrature"],
         n_phases=NEAR_CONTACT["n_phases"],
+        refine_below_gap=NEAR_CONTACT["refine_below_gap"],
     # two threads for the LU of the finest mesh, whose job holds about 5 GB
     threads: 2
     log:

@@ -21,6 +21,8 @@ for condition in config["video"]["conditions"]:
                 cells=cells,
             log:
                 f"results/logs/synthesise_video/{condition}_{batch:03d}.log",
+            benchmark:
+                f"results/benchmarks/synthesise_video/{condition}_{batch:03d}.tsv"
             conda:
                 "../../envs/leishsim.yaml"
             script:
@@ -41,6 +43,8 @@ for condition in config["video"]["conditions"]:
                 names=cells,
             log:
                 f"results/logs/track_video/{condition}_{batch:03d}.log",
+            benchmark:
+                f"results/benchmarks/track_video/{condition}_{batch:03d}.tsv"
             conda:
                 "../../envs/leishsim.yaml"
             script:

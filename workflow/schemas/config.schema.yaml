@@ -162,13 +162,23 @@ properties:
   phase_planes:
     description: >
       Beat-averaged phase planes ḣ = F(h, θ), θ̇ = G(h, θ) (Walker et al. 2019, §2.6, Figs. 6–7),
-      each computed on its grid in chunk jobs of one θ each, with nullclines, fixed points and
-      sample trajectories on the interpolated field: results/figures/phase_plane_<name>.pdf and
-      results/tables/phase_planes.csv.
+      each computed on its grid in chunk jobs of thetas_per_job angles, with nullclines, fixed
+      points and sample trajectories on the interpolated field: results/figures/phase_plane_<name>.pdf
+      and results/tables/phase_planes.csv. A pusher plane with the body and grids of a puller
+      plane is that plane time-reversed (F and G negated, exact for the beat averages), derived
+      from it with no solve.
     type: object
     additionalProperties: false
-    required: [n_phases, contact_gap, trajectory_duration, trajectory_step, planes]
+    required: [n_phases, contact_gap, thetas_per_job, trajectory_duration, trajectory_step, planes]
     properties:
+      thetas_per_job:
+        description: >
+          Angles θ of a plane's grid computed by one chunk job (the last may have fewer). Several
+          to a job pay a job's start-up and the swimmer's phase states once; on a cluster, 1
+          spreads every angle to a job of its own.
+        type: integer
+        minimum: 1
+        default: 7
       n_phases:
         description: >
           Equally spaced beat phases averaged per configuration (even); every other phase gives
@@ -214,7 +224,7 @@ properties:
               description: Grid of heights h, evenly spaced.
               $ref: "#/$defs/grid"
             theta_over_pi:
-              description: Grid of angles θ/π within [0, 1] (the mirror symmetry gives the rest), evenly spaced; one chunk job per angle.
+              description: Grid of angles θ/π within [0, 1] (the mirror symmetry gives the rest), evenly spaced.
               allOf:
                 - $ref: "#/$defs/grid"
                 - properties:
@@ -516,7 +526,7 @@ properties:
           flagellum meshes and with a refined near-wall quadrature (leishsim.analysis.near_contact).
         type: object
         additionalProperties: false
-        required: [configurations, flagellum_meshes, refined_quadrature, n_phases, tolerance]
+        required: [configurations, flagellum_meshes, refined_quadrature, n_phases, refine_below_gap, tolerance]
         properties:
           configurations:
             description: Frozen configurations, each its own job; gap is the height above the production swimmer's contact height.
@@ -555,6 +565,15 @@ properties:
             type: integer
             minimum: 2
             default: 8
+          refine_below_gap:
+            description: >
+              The phases whose gap to the wall (production mesh) is below this are solved on every
+              flagellum mesh; the others, whose flow the coarse meshes resolve, on the first three
+              only, and their Richardson error estimate is added to the near phases'
+              (leishsim.analysis.near_contact). 10 µm units.
+            type: number
+            exclusiveMinimum: 0
+            default: 0.05
           tolerance:
             description: Largest estimated relative error of the finest mesh, and effect of the quadrature, for a configuration to count as converged.
             type: number

@@ -8,9 +8,10 @@ from leishsim.swimmer.morphology import Morphology
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params
     rows = near_contact_rows(Morphology(**params.swimmer), params.beat, params.configuration,
-                             params.flagellum_meshes, params.refined_quadrature, n_phases=params.n_phases)
+                             params.flagellum_meshes, params.refined_quadrature, n_phases=params.n_phases,
+                             refine_below_gap=params.refine_below_gap)
     print(rows.to_string())
     write_table(rows, snakemake.output[0], parameters={
         "swimmer": params.swimmer, "beat": params.beat, "configuration": params.configuration,
         "flagellum_meshes": params.flagellum_meshes, "refined_quadrature": params.refined_quadrature,
-        "n_phases": params.n_phases})
+        "n_phases": params.n_phases, "refine_below_gap": params.refine_below_gap})

@@ -1,4 +1,4 @@
-"""Compute one angle's column of a beat-averaged phase plane."""
+"""Compute a chunk of a beat-averaged phase plane: the columns of a few consecutive angles."""
 
 import numpy as np
 
@@ -9,11 +9,12 @@ from leishsim.runtime import snakemake_job
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     params = snakemake.params
     plane = params.plane
-    theta = np.pi * grid_values(plane["theta_over_pi"])[int(snakemake.wildcards.theta_index)]
+    thetas = np.pi * grid_values(plane["theta_over_pi"])[params.theta_indices]
     cell = plane_swimmer(params.swimmer, params.beat, plane)
-    column = phase_plane_chunk(cell, grid_values(plane["h"]), theta, n_phases=params.n_phases,
-                               contact_gap=params.contact_gap)
-    print(column.to_string())
-    write_table(column, snakemake.output[0], sort_by=["h"],
+    chunk = phase_plane_chunk(cell, grid_values(plane["h"]), thetas, n_phases=params.n_phases,
+                              contact_gap=params.contact_gap)
+    print(chunk.to_string())
+    write_table(chunk, snakemake.output[0], sort_by=["theta", "h"],
                 parameters={"swimmer": params.swimmer, "beat": params.beat, "plane": plane,
-                            "n_phases": params.n_phases, "contact_gap": params.contact_gap, "theta": theta})
+                            "n_phases": params.n_phases, "contact_gap": params.contact_gap,
+                            "thetas": thetas.tolist()})

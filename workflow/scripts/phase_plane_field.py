@@ -9,7 +9,7 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     frames, parameters = [], None
     for path in snakemake.input.chunks:
         frame, provenance = read_table(path)
-        shared = {k: v for k, v in provenance["parameters"].items() if k != "theta"}
+        shared = {k: v for k, v in provenance["parameters"].items() if k != "thetas"}
         if parameters is not None and shared != parameters:
             raise ValueError(f"{path} was computed with other parameters than {snakemake.input.chunks[0]}")
         parameters = shared

@@ -55,16 +55,18 @@ def planar_rates(orientation, velocity, angular_velocity):
     return velocity[0], -angular_velocity[2]
 
 
-def phase_samples(swimmer, x0, orientation, rates, *, n_phases, quadrature=None, keep_states=True):
-    """``rates(orientation, U, Ω)`` of the frozen configuration (x0, Q) at the n phase times:
-    array (n, k) for k rates. Raises ValueError if any phase reaches the wall.
+def phase_samples(swimmer, x0, orientation, rates, *, n_phases, quadrature=None, keep_states=True, phases=None):
+    """``rates(orientation, U, Ω)`` of the frozen configuration (x0, Q) at the n phase times
+    (or at those of the indices ``phases`` only): array (n, k) for k rates, a row per phase
+    solved. Raises ValueError if any phase reaches the wall.
 
     Without ``keep_states`` each phase's free-space state is freed once solved
     (:func:`~leishsim.dynamics.velocity.release_phase_states`): a caller that meets every
     phase once, such as a refinement study on meshes of a few GB per state, holds one at a time.
     """
+    times = phase_times(swimmer, n_phases)
     samples = []
-    for t in phase_times(swimmer, n_phases):
+    for t in times if phases is None else times[np.asarray(phases, dtype=int)]:
         velocity, angular_velocity = instantaneous_velocity(swimmer, t, x0=x0, orientation=orientation,
                                                             quadrature=quadrature)
         samples.append(rates(orientation, velocity, angular_velocity))
@@ -130,12 +132,60 @@ def beat_averaged_column(swimmer, h_values, theta, *, rates, names, n_phases, co
     return pd.DataFrame(rows)
 
 
-def phase_plane_chunk(swimmer, h_values, theta, *, n_phases, contact_gap, quadrature=None):
-    """F, G and their averaging errors at (h, θ) for every h in ``h_values``, one θ
-    (:func:`beat_averaged_column` of the planar rates): a DataFrame with :data:`COLUMNS`."""
-    column = beat_averaged_column(swimmer, h_values, theta, rates=planar_rates, names=("hdot", "thetadot"),
-                                  n_phases=n_phases, contact_gap=contact_gap, quadrature=quadrature)
-    return column[list(COLUMNS)]
+def phase_plane_chunk(swimmer, h_values, thetas, *, n_phases, contact_gap, quadrature=None):
+    """F, G and their averaging errors at (h, θ) for every h in ``h_values`` and θ in
+    ``thetas`` (radians; :func:`beat_averaged_column` of the planar rates, one θ after
+    another): a DataFrame with :data:`COLUMNS`. The swimmer's phase states are built at the
+    first θ and met again at every other, so a job of several angles pays for them once."""
+    columns = [beat_averaged_column(swimmer, h_values, theta, rates=planar_rates, names=("hdot", "thetadot"),
+                                    n_phases=n_phases, contact_gap=contact_gap, quadrature=quadrature)
+               for theta in np.atleast_1d(np.asarray(thetas, dtype=float))]
+    return pd.concat(columns, ignore_index=True)[list(COLUMNS)]
+
+
+def time_reversed(field):
+    """The phase plane of the time-reversed swimmer (pusher for puller, and back), from a
+    field with :data:`COLUMNS`: F and G negated, their averaging errors, the gaps and the
+    mask kept.
+
+    Why it is exact: the reversed beat's shape at t is the original's at −t, and its surface
+    velocity the original's at −t negated; Stokes flow is linear and instantaneous, so each
+    instantaneous (U, Ω) is the original's at −t negated. The phases t_k = kT/n map onto
+    themselves under t → −t (mod T), so each n-point average, the n/2-point one of every
+    other phase and the gap over 4n phases are the original's, the averages negated
+    (tests/validation/test_phase_plane.py checks it on points computed from both beats).
+    """
+    reversed_field = field.copy()
+    reversed_field[["hdot", "thetadot"]] = -field[["hdot", "thetadot"]]
+    return reversed_field
+
+
+#: the keys of a phase-plane config entry that its field depends on
+FIELD_KEYS = ("mode", "body_volume_factor", "h", "theta_over_pi")
+
+
+def time_reversal_sources(planes):
+    """{plane: source} for every plane of ``planes`` (config ``phase_planes: planes``) whose
+    field is another's time-reversed (:func:`time_reversed`): a pusher plane with the body,
+    h grid and θ grid of a puller plane (the first such, in config order). Those are derived,
+    not computed; a pusher plane without such a twin is computed from its own beat."""
+    sources = {}
+    for name, plane in planes.items():
+        if plane["mode"] != "pusher":
+            continue
+        for source, candidate in planes.items():
+            if candidate["mode"] == "puller" and all(candidate[key] == plane[key] for key in FIELD_KEYS[1:]):
+                sources[name] = source
+                break
+    return sources
+
+
+def theta_chunks(points, per_job):
+    """The θ-grid indices of each chunk job, ``per_job`` consecutive angles to a job (the last
+    may have fewer): a list of index lists covering range(points)."""
+    if not (isinstance(per_job, (int, np.integer)) and per_job >= 1):
+        raise ValueError(f"thetas_per_job must be an integer ≥ 1, got {per_job!r}")
+    return [list(range(first, min(points, first + per_job))) for first in range(0, points, per_job)]
 
 
 def grid_values(grid):

@@ -9,7 +9,6 @@ lines do not twist about the centreline.
 import math
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from .mesh import TriangleMesh, require_int, require_positive
 
@@ -23,6 +22,64 @@ _NEWTON_ITERATIONS = 30
 _MIN_FRAME_STEPS = 256
 
 
+class NotAKnotSpline:
+    """The cubic spline through (knots[i], values[i]) with not-a-knot ends (de Boor 2001,
+    *A Practical Guide to Splines*, ch. IV): the third derivative is continuous at the second
+    and the last-but-one knot, so cubic data are reproduced exactly; three knots give the
+    parabola through them, two the line.
+
+    knots : (n,) increasing; values : (n, d). On segment i, with u = t − t_i, h_i = t_{i+1} − t_i
+    and the knot second derivatives M,
+
+        S(t) = y_i + b_i u + M_i u²/2 + (M_{i+1} − M_i) u³/(6 h_i),
+        b_i = (y_{i+1} − y_i)/h_i − h_i (2 M_i + M_{i+1})/6,
+
+    where M solves the continuity of S' at the interior knots,
+    h_{i−1} M_{i−1} + 2 (h_{i−1} + h_i) M_i + h_i M_{i+1} = 6 (Δ_i − Δ_{i−1}) with
+    Δ_i = (y_{i+1} − y_i)/h_i, and the two not-a-knot rows. The end segments continue
+    beyond the first and last knot. Written here rather than taken from SciPy, whose
+    interpolate package costs every solver job a third of a second to import.
+    """
+
+    def __init__(self, knots, values):
+        knots, values = np.asarray(knots, dtype=float), np.asarray(values, dtype=float)
+        n = len(knots)
+        if n < 2 or values.shape[0] != n or np.any(np.diff(knots) <= 0):
+            raise ValueError("a spline needs at least two increasing knots and a value at each")
+        h = np.diff(knots)
+        slopes = np.diff(values, axis=0) / h[:, None]
+        system, rhs = np.zeros((n, n)), np.zeros_like(values)
+        if n == 2:
+            system[[0, 1], [0, 1]] = 1.0  # a line: M = 0
+        elif n == 3:
+            # the parabola: M constant, fixed by the middle knot's continuity
+            system[0, :2], system[2, 1:] = (1.0, -1.0), (1.0, -1.0)
+        else:
+            system[0, :3] = h[1], -(h[0] + h[1]), h[0]
+            system[-1, -3:] = h[-1], -(h[-2] + h[-1]), h[-2]
+        for i in range(1, n - 1):
+            system[i, i - 1:i + 2] = h[i - 1], 2.0 * (h[i - 1] + h[i]), h[i]
+            rhs[i] = 6.0 * (slopes[i] - slopes[i - 1])
+        self.knots, self.values = knots, values
+        self.second = np.linalg.solve(system, rhs)
+        self._first = slopes - h[:, None] * (2.0 * self.second[:-1] + self.second[1:]) / 6.0
+
+    def __call__(self, t, derivative=0):
+        """S(t) (derivative 0), S'(t) (1) or S''(t) (2); t of any shape, result t.shape + (d,)."""
+        t = np.asarray(t, dtype=float)
+        i = np.clip(np.searchsorted(self.knots, t, side="right") - 1, 0, len(self.knots) - 2)
+        u = (t - self.knots[i])[..., None]
+        h = (self.knots[i + 1] - self.knots[i])[..., None]
+        low, high, first = self.second[i], self.second[i + 1], self._first[i]
+        if derivative == 0:
+            return self.values[i] + u * (first + u * (0.5 * low + u * (high - low) / (6.0 * h)))
+        if derivative == 1:
+            return first + u * (low + u * (high - low) / (2.0 * h))
+        if derivative == 2:
+            return low + u * (high - low) / h
+        raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")
+
+
 class _ArclengthCurve:
     """Cubic spline X(t) through points, t the cumulative chord length, inverted in arclength."""
 
@@ -32,7 +89,7 @@ class _ArclengthCurve:
             raise ValueError("consecutive centreline points must be distinct")
         self._knots = np.concatenate([[0.0], np.cumsum(chords)])
         # not-a-knot ends reproduce cubic curves exactly; two points give a line
-        self._spline = CubicSpline(self._knots, points, axis=0)
+        self._spline = NotAKnotSpline(self._knots, points)
         segment_lengths = self._integrated_speed(self._knots[:-1], self._knots[1:])
         self._knot_arclengths = np.concatenate([[0.0], np.cumsum(segment_lengths)])
         self.length = float(self._knot_arclengths[-1])

@@ -90,7 +90,7 @@ KERNEL_KINDS = {"stokeslet": 0, "wall_image": 1}
 KERNELS = (*KERNEL_KINDS, "blakelet")
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, error_model="numpy", inline="always")
 def _kernel(kind, x, y, G):
     """G = the velocity kernel ``kind`` (0 Stokeslet, 1 wall image) at (x, y), written into G."""
     if kind == 1:
@@ -99,7 +99,7 @@ def _kernel(kind, x, y, G):
         stokeslet_into(x, y, G)
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, error_model="numpy", inline="always")
 def _add_point(kind, xc, g, xi, eta, weight, y, G, out):
     """out[a] += weight · J · λ_a · G(x_c, x(ξ, η)) for the three vertices a.
 
@@ -115,7 +115,7 @@ def _add_point(kind, xc, g, xi, eta, weight, y, G, out):
                 out[a, i, j] += w * G[i, j]
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, error_model="numpy")
 def _regular(kind, xc, g, p, bary, weights, y, G, out):
     """Gauss rule on the parametric sub-triangle with corners p (3, 2)."""
     det = abs((p[1, 0] - p[0, 0]) * (p[2, 1] - p[0, 1]) - (p[2, 0] - p[0, 0]) * (p[1, 1] - p[0, 1]))
@@ -125,7 +125,7 @@ def _regular(kind, xc, g, p, bary, weights, y, G, out):
         _add_point(kind, xc, g, xi, eta, 0.5 * det * weights[q], y, G, out)
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, error_model="numpy")
 def _duffy(kind, xc, g, p, singular, uv, weights, y, G, out):
     """Duffy rule on the parametric sub-triangle p (3, 2), singular at its corner ``singular``."""
     s0, s1 = p[singular, 0], p[singular, 1]
@@ -140,7 +140,7 @@ def _duffy(kind, xc, g, p, singular, uv, weights, y, G, out):
         _add_point(kind, xc, g, xi, eta, det * weights[q], y, G, out)
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, error_model="numpy", inline="always")
 def _distance(c0, c1, c2, xc, direct, image):
     """Distance from the point c to x_c (if ``direct``) and to its wall image (if ``image``)."""
     distance = np.inf
@@ -151,7 +151,7 @@ def _distance(c0, c1, c2, xc, direct, image):
     return distance
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, error_model="numpy")
 def _is_near(g, p, xc, direct, image, near_factor):
     """Whether x_c (if ``direct``) or its wall image (if ``image``) lies within
     near_factor × size of the centroid of the parametric sub-triangle p (3, 2);
@@ -166,7 +166,7 @@ def _is_near(g, p, xc, direct, image, near_factor):
     return distance < near_factor * size
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, error_model="numpy")
 def integrate_element(kind, xc, g, singular, bary, weights, uv, duffy_weights,
                       near_factor, max_depth, stack, depth, corner, y, G, out):
     """∫ G(x_c, y) λ_a(y) dS(y) over one element, added to out[a] (3, 3, 3).
@@ -208,7 +208,7 @@ FAR, REGULAR, REFINED = 0, 1, 2
 _BLOCK = 32  # collocation points per pass of the vectorised loop: its sums stay in cache
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, fastmath=False, error_model="numpy")
 def _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joint_factor):
     """The rule of every pair, shape (m, n) int8: element e, collocation point c."""
     n = nodes.shape[0]
@@ -238,7 +238,7 @@ def _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joi
     return rules
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, error_model="numpy", inline="always")
 def _store_column(K, c, g, keep):
     """K[:, c] = the nine components g if ``keep``, else 0 (unrolled by hand: a tuple
     indexed by a loop variable would keep the loop out of vector registers)."""
@@ -253,16 +253,21 @@ def _store_column(K, c, g, keep):
     K[8, c] = g[8] if keep else 0.0
 
 
-@njit(cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, error_model="numpy", inline="always")
 def _add_rule_on_block(kind, x, rules, rule, points, samples, vertices, K, sums):
-    """sums[v_a, 3i + j, c] += Σ_q samples[q, a] G_ij(x_c, points[q]) over one element's
-    rule points, for the block's collocation points c (x (3, B)) whose pair takes ``rule``.
+    """sums[v_a, (3i + j) · B + c] += Σ_q samples[q, a] G_ij(x_c, points[q]) over one
+    element's rule points, for the block's B collocation points c (x (3, B)) whose pair
+    takes ``rule``.
 
     ``points`` (q, 3), ``samples`` (q, 3) and ``vertices`` (3,) are the element's; ``K``
-    (9, B) is scratch. The loops over c hold no branch but a select, which the compiler
-    turns into vector instructions.
+    (9, B) is scratch, allocated by the caller's loop (so that the compiler knows it
+    aliases nothing). The loops over c hold no branch but a select, which the compiler
+    turns into vector instructions; each vertex's addition runs over all 9 B components at
+    once, one long loop rather than nine short ones.
     """
     block = x.shape[1]
+    width = 9 * block
+    flat = K.reshape(width)
     for q in range(points.shape[0]):
         y0, y1, y2 = points[q, 0], points[q, 1], points[q, 2]
         for c in range(block):
@@ -272,11 +277,10 @@ def _add_rule_on_block(kind, x, rules, rule, points, samples, vertices, K, sums)
                 g = stokeslet_components(x[0, c] - y0, x[1, c] - y1, x[2, c] - y2)
             _store_column(K, c, g, rules[c] == rule)
         for a in range(3):
+            row = sums[vertices[a]]
             w = samples[q, a]
-            v = vertices[a]
-            for k in range(9):
-                for c in range(block):
-                    sums[v, k, c] += w * K[k, c]
+            for kc in range(width):
+                row[kc] += w * flat[kc]
 
 
 _F1, _F2, _F3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
@@ -285,7 +289,7 @@ _ASSEMBLE_SIGNATURE = _F2(types.int64, _F2, types.int64[:, ::1], _F3, _F2, _F1, 
 
 
 # an explicit signature, the kernel chosen by number: compiled once and cached
-@njit(_ASSEMBLE_SIGNATURE, parallel=True, cache=True, fastmath=False)
+@njit(_ASSEMBLE_SIGNATURE, parallel=True, cache=True, fastmath=False, error_model="numpy")
 def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, duffy_weights,
               far_factor, far_bary, far_weights, near_factor, max_depth, joint_factor):
     n = nodes.shape[0]
@@ -300,7 +304,7 @@ def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, d
         first = b * _BLOCK
         block = min(n, first + _BLOCK) - first
         x = np.ascontiguousarray(nodes[first:first + block].T)
-        sums = np.zeros((n, 9, block))
+        sums = np.zeros((n, 9 * block))
         K = np.empty((9, block))
         for e in range(m):
             far = near = False  # a rule no pair of the block takes is skipped
@@ -317,7 +321,7 @@ def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, d
             for a in range(n):
                 for i in range(3):
                     for j in range(3):
-                        A[3 * (first + c) + i, 3 * a + j] = sums[a, 3 * i + j, c]
+                        A[3 * (first + c) + i, 3 * a + j] = sums[a, (3 * i + j) * block + c]
     # The pairs that need subdivision or Duffy's rule, a few per collocation point
     for c in prange(n):
         xc = nodes[c].copy()
@@ -342,7 +346,8 @@ def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, d
                 for i in range(3):
                     for j in range(3):
                         A[3 * c + i, col + j] += out[a, i, j]
-    return A / (8.0 * np.pi)
+    A /= 8.0 * np.pi  # in place: the same quotients without a second matrix
+    return A
 
 
 def quadrature_arrays(quadrature=None):

@@ -1,8 +1,9 @@
 """Green's functions of Stokes flow: the Stokeslet and the Blakelet.
 
-Every kernel is a small ``@njit`` function of one signature, ``kernel(x, y)`` with
-``x`` the field point and ``y`` the pole (both C-contiguous float64 arrays of shape
-(3,)), compiled eagerly for that signature. The velocity kernels also come as
+Every kernel is a small ``@njit`` function ``kernel(x, y)`` with ``x`` the field point
+and ``y`` the pole (float64 arrays of shape (3,)), compiled on its first call (and then
+loaded from Numba's cache): a job that only assembles matrices does not load the
+Python-callable kernels at all, which keeps its start-up short. The velocity kernels also come as
 ``*_into(x, y, G)``, which overwrite a (3, 3) array instead of allocating one (three
 times faster), and as ``*_components``, functions of scalars that return the nine
 components: the assembly's loops over many points call those, which the compiler
@@ -38,13 +39,8 @@ the gradient of the Stokeslet's, which gives ``P`` and ``T`` term by term.
 """
 
 import numpy as np
-from numba import njit, types
+from numba import njit
 
-_POINT = types.float64[::1]
-VELOCITY_SIGNATURE = types.float64[:, ::1](_POINT, _POINT)
-VELOCITY_INTO_SIGNATURE = types.void(_POINT, _POINT, types.float64[:, ::1])
-PRESSURE_SIGNATURE = types.float64[::1](_POINT, _POINT)
-STRESS_SIGNATURE = types.float64[:, :, ::1](_POINT, _POINT)
 
 
 @njit(cache=True, fastmath=False, inline="always")
@@ -69,13 +65,13 @@ def _write(G, g):
             G[i, j] = g[3 * i + j]
 
 
-@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, inline="always")
 def stokeslet_into(x, y, G):
     """Free-space Stokeslet ``G_ij = δ_ij/r + r_i r_j/r³``, r = x − y, written into G (3, 3)."""
     _write(G, stokeslet_components(x[0] - y[0], x[1] - y[1], x[2] - y[2]))
 
 
-@njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def stokeslet(x, y):
     """Free-space Stokeslet ``G_ij = δ_ij/r + r_i r_j/r³``, r = x − y; shape (3, 3)."""
     G = np.empty((3, 3))
@@ -83,7 +79,7 @@ def stokeslet(x, y):
     return G
 
 
-@njit(PRESSURE_SIGNATURE, cache=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def stokeslet_pressure(x, y):
     """Pressure vector of the Stokeslet, ``P_j = 2 r_j/r³``; shape (3,)."""
     P = np.empty(3)
@@ -98,7 +94,7 @@ def stokeslet_pressure(x, y):
     return P
 
 
-@njit(STRESS_SIGNATURE, cache=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def stokeslet_stress(x, y):
     """Stress tensor of the Stokeslet, ``T_ijk = −6 r_i r_j r_k/r⁵``; shape (3, 3, 3)."""
     T = np.empty((3, 3, 3))
@@ -142,7 +138,7 @@ def wall_image_components(x0, x1, x2, y0, y1, y2):
             normal * R2 * R0 + cross * R2, g12, along * R2 * R2 + diagonal)
 
 
-@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, inline="always")
 def wall_image_into(x, y, G):
     """The wall's part of the Blakelet, Blakelet − Stokeslet, written into G (3, 3):
 
@@ -153,7 +149,7 @@ def wall_image_into(x, y, G):
     _write(G, wall_image_components(x[0], x[1], x[2], y[0], y[1], y[2]))
 
 
-@njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def wall_image(x, y):
     """The wall's part of the Blakelet, shape (3, 3); see :func:`wall_image_into`."""
     G = np.empty((3, 3))
@@ -161,7 +157,7 @@ def wall_image(x, y):
     return G
 
 
-@njit(VELOCITY_INTO_SIGNATURE, cache=True, fastmath=False, inline="always")
+@njit(cache=True, fastmath=False, inline="always")
 def blakelet_into(x, y, G):
     """Blakelet for the wall x̂1 = 0: velocity Green's function, written into G (3, 3).
 
@@ -177,7 +173,7 @@ def blakelet_into(x, y, G):
             G[i, j] = direct[3 * i + j] + image[3 * i + j]
 
 
-@njit(VELOCITY_SIGNATURE, cache=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def blakelet(x, y):
     """Blakelet for the wall x̂1 = 0, shape (3, 3); see :func:`blakelet_into`."""
     G = np.empty((3, 3))
@@ -185,7 +181,7 @@ def blakelet(x, y):
     return G
 
 
-@njit(PRESSURE_SIGNATURE, cache=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def blakelet_pressure(x, y):
     """Pressure vector of the Blakelet, shape (3,).
 
@@ -209,7 +205,7 @@ def blakelet_pressure(x, y):
     return P
 
 
-@njit(STRESS_SIGNATURE, cache=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def blakelet_stress(x, y):
     """Stress tensor of the Blakelet, shape (3, 3, 3).
 
