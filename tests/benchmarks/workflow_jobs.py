@@ -8,14 +8,15 @@ config/config.yaml, it runs Snakemake on
   without the job's start-up and first beat;
 - the puller's phase plane (Fig. 6a, 21 angles in the config's chunk jobs): its
   job-seconds over 21 are one angle as workflow jobs, start-up and phase states included;
-- with ``--near-contact``, the near-contact study (results/tables/near_contact_convergence.csv):
-  its job-seconds in all, and whether every row converged.
+- the near-contact study (results/tables/near_contact_convergence.csv): its job-seconds in
+  all, and whether every row converged.
 
 The long-time runs and the plane run on one core (--cores 1, so no job shares the machine);
 the near-contact jobs, which take two threads each, on two. Each figure is printed in
 seconds and in dense-LU equivalents: the seconds over scipy.linalg.lu_factor of the paper's
 984 × 984 system with the default threads, timed in the same run.
-Run: python tests/benchmarks/workflow_jobs.py [--near-contact]
+Run: python tests/benchmarks/workflow_jobs.py [long_time] [phase_plane] [near_contact] [--keep DIR]
+(default: all three; --keep leaves the workflow copy and its results in DIR).
 """
 
 import subprocess
@@ -46,33 +47,40 @@ def seconds(root, record):
     return float(pd.read_csv(root / "results" / "benchmarks" / record, sep="\t")["s"].iloc[-1])
 
 
-def main(near_contact=False):
+def main(parts, keep=None):
     lu = lu_seconds_default_threads(SIZE)
     print(f"yardstick: scipy.linalg.lu_factor of {SIZE} x {SIZE}, default threads: {1e3 * lu:.1f} ms")
     with tempfile.TemporaryDirectory() as folder:
-        root = copy_workflow(Path(folder) / "workflow")
+        root = copy_workflow(Path(keep or folder) / "workflow")
+        config = yaml.safe_load((root / "config" / "config.yaml").read_text())
         runs = {name: {**NEAR_WALL, "beats": beats} for name, beats in RUNS.items()}
         (root / "bench.yaml").write_text(yaml.safe_dump({"long_time": {"runs": runs}}))
-        snakemake(root, 1, *(f"results/trajectories/{name}.parquet" for name in RUNS))
-        beat = (seconds(root, "trajectories/bench_near_wall_6.tsv") - seconds(root, "trajectories/bench_near_wall_2.tsv")) / 4
-        print(f"one beat near the wall in a long-time run job: {beat:.2f} s = {beat / lu:.0f} LU")
-        snakemake(root, 1, "results/phase_planes/puller.parquet")
-        chunks = sorted((root / "results" / "benchmarks" / "phase_planes" / "puller").glob("*.tsv"))
-        plane = sum(float(pd.read_csv(path, sep="\t")["s"].iloc[-1]) for path in chunks)
-        angles = yaml.safe_load((root / "config" / "config.yaml").read_text())["phase_planes"]["planes"]["puller"][
-            "theta_over_pi"]["points"]
-        print(f"the puller's phase plane: {len(chunks)} chunk jobs, {plane:.0f} job-seconds; one angle "
-              f"{plane / angles:.1f} s = {plane / angles / lu:.0f} LU")
-        if near_contact:
+        if "long_time" in parts:
+            snakemake(root, 1, *(f"results/trajectories/{name}.parquet" for name in RUNS))
+            beat = (seconds(root, "trajectories/bench_near_wall_6.tsv")
+                    - seconds(root, "trajectories/bench_near_wall_2.tsv")) / 4
+            print(f"one beat near the wall in a long-time run job: {beat:.2f} s = {beat / lu:.0f} LU")
+        if "phase_plane" in parts:
+            snakemake(root, 1, "results/phase_planes/puller.parquet")
+            chunks = sorted((root / "results" / "benchmarks" / "phase_planes" / "puller").glob("*.tsv"))
+            plane = sum(float(pd.read_csv(path, sep="\t")["s"].iloc[-1]) for path in chunks)
+            angles = config["phase_planes"]["planes"]["puller"]["theta_over_pi"]["points"]
+            print(f"the puller's phase plane: {len(chunks)} chunk jobs, {plane:.0f} job-seconds; one angle "
+                  f"{plane / angles:.1f} s = {plane / angles / lu:.0f} LU")
+        if "near_contact" in parts:
             snakemake(root, 2, "results/tables/near_contact_convergence.csv")
             records = sorted((root / "results" / "benchmarks" / "validation").glob("near_contact_*.tsv"))
-            total = sum(float(pd.read_csv(path, sep="\t")["s"].iloc[-1]) for path in records)
+            jobs = [float(pd.read_csv(path, sep="\t")["s"].iloc[-1]) for path in records]
             table = pd.read_csv(root / "results" / "tables" / "near_contact_convergence.csv")
-            print(f"near-contact study: {len(records)} jobs, {total / 60:.1f} job-minutes; "
-                  f"{int(table['converged'].sum())} of {len(table)} rows converged to "
-                  f"{yaml.safe_load((root / 'config' / 'config.yaml').read_text())['validation']['near_contact']['tolerance']:g}")
+            print(f"near-contact study: {len(jobs)} jobs, {sum(jobs) / 60:.1f} job-minutes "
+                  f"({', '.join(f'{job:.0f}' for job in jobs)} s); {int(table['converged'].sum())} of {len(table)} "
+                  f"rows converged to {config['validation']['near_contact']['tolerance']:g}")
             print(table.to_string())
+        print(f"yardstick again: {1e3 * lu_seconds_default_threads(SIZE):.1f} ms")
 
 
 if __name__ == "__main__":
-    main(near_contact="--near-contact" in sys.argv[1:])
+    arguments = sys.argv[1:]
+    keep = arguments[arguments.index("--keep") + 1] if "--keep" in arguments else None
+    chosen = [part for part in arguments if part in ("long_time", "phase_plane", "near_contact")]
+    main(chosen or ["long_time", "phase_plane", "near_contact"], keep)

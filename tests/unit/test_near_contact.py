@@ -104,21 +104,23 @@ def test_summary_extrapolates_and_judges_each_rate():
 
 
 def test_summary_adds_the_near_and_far_parts():
-    """Five meshes: the near part 0.2 + 0.3 N⁻³ on all, the far part 0.8 + 0.5 N⁻² on the
-    first three (kept on the others). The limit is 1.0, and the finest value's error the
-    sum of the parts' own, the near part's at N = 30 and the far part's at N = 18."""
+    """Five meshes: the near part 0.2 + 0.3 N⁻³ on all, the far part 0.8 − 0.5 N⁻² on the
+    first three (kept on the others). The limit is 1.0; the finest value's error is the sum
+    of the parts' signed errors, the near part's at N = 30 and the far part's at N = 18,
+    which partly cancel."""
     points = np.array([6, 12, 18, 24, 30])
     near = 0.2 + 0.3 * points**-3.0
-    far = 0.8 + 0.5 * np.minimum(points, 18) ** -2.0
+    far = 0.8 - 0.5 * np.minimum(points, 18) ** -2.0
     rows = _rows([*points, 6], [False] * 5 + [True], near_phases=1, far_solved=[True] * 3 + [False] * 2 + [True],
                  hdot=[*(near + far), near[0] + far[0]], hdot_near=[*near, near[0]],
                  thetadot=[*(near + far), near[0] + far[0]], thetadot_near=[*near, near[0]], rolldot=0.0)
     summary = convergence_summary(rows, tolerance=0.01).set_index("rate").loc["hdot"]
-    assert summary["near_phases"] == 1 and summary["finest"] == pytest.approx(near[4] + far[2], rel=1e-14)
+    finest = near[4] + far[2]
+    assert summary["near_phases"] == 1 and summary["finest"] == pytest.approx(finest, rel=1e-14)
     assert summary["observed_order"] == pytest.approx(3.0) and summary["far_observed_order"] == pytest.approx(2.0)
     assert summary["extrapolated"] == pytest.approx(1.0, rel=1e-12)
-    assert summary["finest_error"] == pytest.approx((0.3 * 30**-3.0 + 0.5 * 18**-2.0) / (near[4] + far[2]), rel=1e-9)
-    assert summary["production_error"] == pytest.approx(0.3 / 216 + 0.5 / 36, rel=1e-9)
+    assert summary["finest_error"] == pytest.approx(abs(0.3 * 30**-3.0 - 0.5 * 18**-2.0) / finest, rel=1e-9)
+    assert summary["production_error"] == pytest.approx(abs(0.3 / 216 - 0.5 / 36), rel=1e-9)
     assert summary["converged"]
 
 

@@ -34,9 +34,10 @@ three meshes the observed order p solves
     (v₁ − v₂)/(v₂ − v₃) = (N₁^−p − N₂^−p)/(N₂^−p − N₃^−p),
 
 and the error of its finest mesh is estimated by Richardson extrapolation,
-e₃ = |v₃ − v₂| / ((N₃/N₂)^p − 1). The parts' extrapolated values add up to v_∞ and their
-error estimates to the finest value's, relative to |v|; the production mesh's error is
-|v₁ − v_∞| / |v_∞|.
+e₃ = |v₃ − v₂| / ((N₃/N₂)^p − 1), signed as v₃ − v₂ points. The parts' extrapolated values
+add up to v_∞, and the finest value's error estimate is |v_finest − v_∞| / |v_finest|: the
+parts' signed estimates added, which is what Richardson's estimate of the whole beat is when
+both parts converge at one order. The production mesh's error is |v₁ − v_∞| / |v_∞|.
 """
 
 import numpy as np
@@ -135,15 +136,15 @@ def observed_order(values, resolutions):
 
 
 def richardson(values, resolutions):
-    """(observed order, extrapolated value, absolute error estimate of the last value) from
-    the values on three increasing resolutions (module docstring); the order and estimates
-    are NaN where the differences show no asymptotic order (:func:`observed_order`)."""
+    """(observed order, extrapolated value) from the values on three increasing resolutions
+    (module docstring); NaN where the differences show no asymptotic order
+    (:func:`observed_order`)."""
     try:
         order = observed_order(values, resolutions)
     except ValueError:  # not yet asymptotic: no estimate, and not converged
-        return np.nan, np.nan, np.nan
-    step = abs(values[2] - values[1]) / ((resolutions[2] / resolutions[1]) ** order - 1.0)
-    return order, values[2] + np.sign(values[2] - values[1]) * step, step
+        return np.nan, np.nan
+    step = (values[2] - values[1]) / ((resolutions[2] / resolutions[1]) ** order - 1.0)
+    return order, values[2] + step
 
 
 def convergence_summary(rows, tolerance):
@@ -153,9 +154,9 @@ def convergence_summary(rows, tolerance):
     ``rows``: :func:`near_contact_rows` of one or more configurations, with at least three
     meshes. production, finest: the whole beat's values on the first and last mesh;
     observed_order: the near part's over its last three meshes (the whole beat's where no
-    phase is near), far_observed_order: the far part's over its three; extrapolated,
-    finest_error (relative): the parts' Richardson values and error estimates added
-    (module docstring); production_error: |production − extrapolated| / |extrapolated|;
+    phase is near), far_observed_order: the far part's over its three; extrapolated: the
+    parts' Richardson values added, finest_error: |finest − extrapolated| / |finest| (module
+    docstring); production_error: |production − extrapolated| / |extrapolated|;
     quadrature_effect: |refined quadrature − production| / |production|; converged:
     finest_error and quadrature_effect both within ``tolerance``. Where a part's three values
     show no order (:func:`observed_order` refuses them) the estimates are NaN and the row is
@@ -172,13 +173,13 @@ def convergence_summary(rows, tolerance):
         near_phases = int(group["near_phases"].iloc[0])
         for rate in RATES if rolled else RATES[:2]:  # ψ̇ vanishes at ψ = 0
             far = far_meshes[rate] - far_meshes[f"{rate}_near"]
-            far_order, far_limit, far_error = richardson(far.to_numpy()[-3:], far_meshes["points_per_band"].to_numpy()[-3:])
-            near_order, near_limit, near_error = (
+            far_order, far_limit = richardson(far.to_numpy()[-3:], far_meshes["points_per_band"].to_numpy()[-3:])
+            near_order, near_limit = (
                 richardson(meshes[f"{rate}_near"].to_numpy()[-3:], meshes["points_per_band"].to_numpy()[-3:])
-                if near_phases else (np.nan, 0.0, 0.0))
+                if near_phases else (np.nan, 0.0))
             finest, production = meshes[rate].iloc[-1], meshes[rate].iloc[0]
             extrapolated = near_limit + far_limit
-            finest_error = (near_error + far_error) / abs(finest)
+            finest_error = abs(finest - extrapolated) / abs(finest)
             effect = abs(quadrature[rate] - production) / abs(production)
             summary.append((*configuration, group["h"].iloc[0], near_phases, rate, production, finest, extrapolated,
                             near_order if near_phases else far_order, far_order, finest_error,
