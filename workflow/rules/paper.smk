@@ -50,7 +50,8 @@ rule paper_values:
     params:
         names=list(PAPER_TABLES),
         row_keys=[keys for _, keys in PAPER_TABLES.values()],
-        config={"swimmer": config["swimmer"], "beat": config["beat"], "population_runs": POPULATION_RUNS},
+        config={"swimmer": config["swimmer"], "beat": config["beat"], "population_runs": POPULATION_RUNS,
+                "validation": {"near_contact": config["validation"]["near_contact"]}},
     log:
         "results/logs/paper_values.log",
     conda:

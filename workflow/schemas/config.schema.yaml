@@ -569,8 +569,8 @@ properties:
             description: >
               The phases whose gap to the wall (production mesh) is below this are solved on every
               flagellum mesh; the others, whose flow the coarse meshes resolve, on the first three
-              only, and their Richardson error estimate is added to the near phases'
-              (leishsim.analysis.near_contact). 10 µm units.
+              only, and the two parts' Richardson estimates are added (leishsim.analysis.near_contact).
+              The default is about the production flagellum's element length. 10 µm units.
             type: number
             exclusiveMinimum: 0
             default: 0.05

@@ -1,4 +1,4 @@
-"""Write every cell of the manuscript's tables, and the swimmer config, as LaTeX values."""
+"""Write every cell of the manuscript's tables, and the config sections it quotes, as LaTeX values."""
 
 from pathlib import Path
 
