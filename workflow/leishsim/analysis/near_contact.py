@@ -24,8 +24,9 @@ the parts of the near phases (gap of the production swimmer below ``refine_below
 and of the far ones, v = v_near + v_far with v_part = (1/n) Σ_{k in part} v_k. The near
 part is solved on every mesh; the far part on the first :data:`FAR_MESHES` only, the
 fewest that show an order, and a finer level takes its far part from the last of them.
-The finest meshes cost O(N⁶) (their LU), so solving one phase of eight there instead of
-all makes the study about five times cheaper.
+The finest meshes cost O(N⁶) (their LU), so solving one to three phases of eight there
+instead of all halved the paper's study (43 to 21 job-minutes,
+tests/benchmarks/workflow_jobs.py near_contact).
 
 Convergence (:func:`convergence_summary`), per configuration, rate v and part, with N the
 points per band of the meshes (the element size ∝ 1/N, bands ∝ N): from the part's last
