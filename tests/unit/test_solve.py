@@ -6,7 +6,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from leishsim.dynamics import WallForce, instantaneous_velocity
-from leishsim.dynamics.velocity import lab_mesh
+from leishsim.dynamics.velocity import instantaneous_solve, lab_mesh, single_use_velocity
 from leishsim.geometry import capped_tube, icosphere, merge
 import leishsim.stokes.solve as solve
 from leishsim.stokes.solve import (SingleLayer, dense_factor, plus_rotated_blocks, resistance_matrix, solve_dense,
@@ -68,6 +68,22 @@ def test_gmres_with_a_nearby_factor_solves_the_system():
     exact = np.linalg.solve(matrix, rhs)
     np.testing.assert_allclose(solve_preconditioned(matrix, rhs, dense_factor(base)), exact, atol=1e-11)
     np.testing.assert_array_equal(solve_preconditioned(matrix, np.zeros(size), dense_factor(base)), np.zeros(size))
+
+
+def test_gmres_from_a_guess_corrects_it_and_keeps_an_exact_one(monkeypatch):
+    rng = np.random.default_rng(5)
+    size = 60
+    base = rng.standard_normal((size, size)) + 2 * np.sqrt(size) * np.eye(size)
+    matrix = base + 0.3 * rng.standard_normal((size, 4)) @ rng.standard_normal((4, size))
+    rhs = rng.standard_normal(size)
+    exact = np.linalg.solve(matrix, rhs)
+    factor = dense_factor(base)
+    guess = exact + 1e-3 * rng.standard_normal(size)
+    np.testing.assert_allclose(solve_preconditioned(matrix, rhs, factor, guess), exact, atol=1e-11)
+    # a guess that already solves the system to the tolerance is returned without an iteration
+    monkeypatch.setattr(solve.scipy.linalg, "lu_solve", None)
+    kept = solve_preconditioned(matrix, matrix @ exact, factor, exact)
+    np.testing.assert_array_equal(kept, exact)
 
 
 def test_gmres_falls_back_to_a_fresh_lu(monkeypatch):
@@ -132,3 +148,27 @@ def test_the_cell_frame_solve_equals_the_lab_frame_solve():
     scale = np.linalg.norm(lab.velocity)
     np.testing.assert_allclose(velocity, lab.velocity, atol=1e-10 * scale)
     np.testing.assert_allclose(angular_velocity, lab.angular_velocity, atol=1e-10 * np.linalg.norm(lab.angular_velocity))
+
+
+def test_a_solve_started_from_a_nearby_solution_is_the_fresh_solve():
+    cell = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
+    t, x0 = 0.13, np.array([0.45, 0.1, -0.2])
+    orientation = Rotation.from_rotvec([0.2, 0.4, 1.3]).as_matrix()
+    force = WallForce(1e4)
+    fresh = instantaneous_solve(cell, t, x0=x0, orientation=orientation, wall_force=force)
+    nearby = instantaneous_solve(cell, t, x0=x0 + [0.01, 0.002, 0.0], wall_force=force,
+                                 orientation=Rotation.from_rotvec([0.0, 0.0, 0.02]).as_matrix() @ orientation)
+    started = instantaneous_solve(cell, t, x0=x0, orientation=orientation, wall_force=force, guess=nearby.mobility)
+    np.testing.assert_allclose(started.velocity, fresh.velocity, atol=1e-10 * np.linalg.norm(fresh.velocity))
+    np.testing.assert_allclose(started.angular_velocity, fresh.angular_velocity,
+                               atol=1e-10 * np.linalg.norm(fresh.angular_velocity))
+
+
+def test_a_configuration_met_once_is_solved_directly_as_a_phase_state_would():
+    cell = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
+    t, x0 = 0.21, np.array([0.45, 0.0, 0.1])
+    orientation = Rotation.from_rotvec([0.2, 0.4, 1.3]).as_matrix()
+    velocity, angular_velocity = instantaneous_velocity(cell, t, x0=x0, orientation=orientation)
+    direct_velocity, direct_angular_velocity = single_use_velocity(cell, t, x0=x0, orientation=orientation)
+    np.testing.assert_allclose(direct_velocity, velocity, atol=1e-10 * np.linalg.norm(velocity))
+    np.testing.assert_allclose(direct_angular_velocity, angular_velocity, atol=1e-10 * np.linalg.norm(angular_velocity))

@@ -106,7 +106,7 @@ def near_contact_rows(morphology, beat, configuration, flagellum_meshes, refined
         if not len(solved):
             continue
         swimmer = mesh_swimmer(morphology, beat, configuration["mode"], mesh)
-        # each phase is met once, and a state of the finest mesh holds about 2 GB
+        # each phase is met once: solved directly, no phase state of a few GB kept
         level = samples.copy()
         level[solved] = phase_samples(swimmer, x0, orientation, configuration_rates, n_phases=n_phases,
                                       quadrature=quadrature, keep_states=False, phases=solved)

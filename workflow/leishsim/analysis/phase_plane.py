@@ -22,7 +22,7 @@ and θ ∈ [0, π] covers the plane.
 import numpy as np
 import pandas as pd
 
-from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap, release_phase_states
+from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap, single_use_velocity
 from leishsim.progress import Progress
 from leishsim.swimmer.frames import planar_configuration, rolled_orientation
 from leishsim.swimmer.promastigote import VirtualPromastigote
@@ -60,18 +60,16 @@ def phase_samples(swimmer, x0, orientation, rates, *, n_phases, quadrature=None,
     (or at those of the indices ``phases`` only): array (n, k) for k rates, a row per phase
     solved. Raises ValueError if any phase reaches the wall.
 
-    Without ``keep_states`` each phase's free-space state is freed once solved
-    (:func:`~leishsim.dynamics.velocity.release_phase_states`): a caller that meets every
-    phase once, such as a refinement study on meshes of a few GB per state, holds one at a time.
+    Without ``keep_states`` each phase is solved directly and no phase state is built
+    (:func:`~leishsim.dynamics.velocity.single_use_velocity`): for a caller that meets every
+    phase once, such as a refinement study on meshes of a few GB per state.
     """
+    velocity_of = instantaneous_velocity if keep_states else single_use_velocity
     times = phase_times(swimmer, n_phases)
     samples = []
     for t in times if phases is None else times[np.asarray(phases, dtype=int)]:
-        velocity, angular_velocity = instantaneous_velocity(swimmer, t, x0=x0, orientation=orientation,
-                                                            quadrature=quadrature)
+        velocity, angular_velocity = velocity_of(swimmer, t, x0=x0, orientation=orientation, quadrature=quadrature)
         samples.append(rates(orientation, velocity, angular_velocity))
-        if not keep_states:
-            release_phase_states()
     return np.array(samples, dtype=float)
 
 

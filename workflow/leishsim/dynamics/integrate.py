@@ -8,6 +8,10 @@ orientation Q (columns: cell axes in the lab frame) advanced by the exponential 
     Q⁺ = exp(Δt/2 [Ω(t, x, Q) + Ω(t + Δt, x_p, Q_p)]×) Q,
 
 second order in Δt; Q⁺ is projected onto SO(3) so it stays a proper rotation to round-off.
+The solve at (t + Δt, x⁺, Q⁺) that starts the next step is of the predictor's time and
+O(Δt²) from its state, so its GMRES starts from the predictor's solution
+(:func:`~leishsim.dynamics.velocity.instantaneous_solve`, ``guess``): the same solution to
+the solver's tolerance, in fewer iterations.
 
 Step size (:class:`StepControl`): near the wall the velocities change over a distance
 comparable with the gap d between the swimmer's lowest point and the wall, so the step
@@ -36,7 +40,7 @@ import numpy as np
 import pandas as pd
 
 from leishsim.dynamics.rotations import nearest_rotation, rotation_from_vector
-from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap
+from leishsim.dynamics.velocity import instantaneous_solve, lab_mesh, minimum_gap
 from leishsim.progress import Progress
 from leishsim.swimmer.frames import axis_angle, roll_angle
 
@@ -106,14 +110,26 @@ class _Clock:
         return 2 ** (self.levels - level)
 
 
+#: the lab-frame (U, Ω) of each row's first solve, kept in a checkpoint's rows (the next steps
+#: are made from them) and dropped from the trajectory table
+VELOCITY_COLUMNS = ("start_U_1", "start_U_2", "start_U_3", "start_W_1", "start_W_2", "start_W_3")
+
+
 def _row(swimmer, t, x0, orientation, gap, step, status):
+    """A table row, its start velocity to be filled by the step that starts from it."""
     row = {"t": t, "x0_1": x0[0], "x0_2": x0[1], "x0_3": x0[2]}
     for i in range(3):
         for j in range(3):
             row[f"q_{i + 1}{j + 1}"] = orientation[i, j]
     row.update(theta=float(axis_angle(orientation)), roll=float(roll_angle(orientation)), min_gap=gap, step=step,
                beat_phase=swimmer.beat_phase(t), status=status)
+    row.update(dict.fromkeys(VELOCITY_COLUMNS, np.nan))
     return row
+
+
+def _start_velocity(row):
+    values = np.array([row[name] for name in VELOCITY_COLUMNS])
+    return values[:3], values[3:]
 
 
 def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_force=None, t0=0.0,
@@ -140,27 +156,39 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
     def gap_of(at, position, rotation):
         return minimum_gap(lab_mesh(swimmer, clock.beat_time(at), position, rotation)) if wall else np.inf
 
-    def velocity(at, position, rotation):
-        return instantaneous_velocity(swimmer, clock.beat_time(at), x0=position, orientation=rotation, wall=wall,
-                                      wall_force=wall_force, quadrature=quadrature)
+    def solve(at, position, rotation, guess=None):
+        return instantaneous_solve(swimmer, clock.beat_time(at), x0=position, orientation=rotation, wall=wall,
+                                   wall_force=wall_force, quadrature=quadrature, guess=guess)
 
     def admissible(gap):
         return gap > (control.contact_gap if wall_force is None else 0.0)
 
-    def heun_step(steps, U, W):
-        """The state ``steps`` ticks on, or None if its predictor or corrector is inadmissible."""
-        dt = clock.time(ticks + steps) - clock.time(ticks)
-        x_p = x + dt * U
-        Q_p = rotation_from_vector(dt * W) @ Q
-        if not admissible(gap_of(ticks + steps, x_p, Q_p)):
+    def predict(start_ticks, steps, position, rotation, U, W):
+        """(Δt, the predictor's solve) of the step of ``steps`` ticks from ``start_ticks`` at
+        (position, rotation) with start velocity (U, Ω), or None if the predictor's state is
+        inadmissible."""
+        at = start_ticks + steps
+        dt = clock.time(at) - clock.time(start_ticks)
+        x_p, Q_p = position + dt * U, rotation_from_vector(dt * W) @ rotation
+        if not admissible(gap_of(at, x_p, Q_p)):
             return None
-        U_p, W_p = velocity(ticks + steps, x_p, Q_p)
-        x_new = x + 0.5 * dt * (U + U_p)
-        Q_new = nearest_rotation(rotation_from_vector(0.5 * dt * (W + W_p)) @ Q)
+        return dt, solve(at, x_p, Q_p)
+
+    def heun_step(steps, start):
+        """(state, gap, predictor's solve) ``steps`` ticks on from the ``start`` solve, or
+        None if the predictor or the corrector is inadmissible."""
+        U, W = start.velocity, start.angular_velocity
+        prediction = predict(ticks, steps, x, Q, U, W)
+        if prediction is None:
+            return None
+        dt, predicted = prediction
+        x_new = x + 0.5 * dt * (U + predicted.velocity)
+        Q_new = nearest_rotation(rotation_from_vector(0.5 * dt * (W + predicted.angular_velocity)) @ Q)
         new_gap = gap_of(ticks + steps, x_new, Q_new)
-        return (x_new, Q_new, new_gap) if admissible(new_gap) else None
+        return ((x_new, Q_new), new_gap, predicted) if admissible(new_gap) else None
 
     saved = checkpoint.load() if checkpoint is not None else None
+    predicted = None  # the last step's predictor solve: the same time, nearly the same state
     if saved is None:
         gap = gap_of(ticks, x, Q)
         rows = [_row(swimmer, clock.time(ticks), x, Q, gap, 0.0, "running")]
@@ -168,6 +196,10 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
         rows = saved.to_dict("records")
         t, x, Q = trajectory_state(rows[-1])
         ticks, gap = clock.ticks(t), rows[-1]["min_gap"]
+        if len(rows) > 1:  # the last step's predictor solve, as the uninterrupted run had it
+            t_before, x_before, Q_before = trajectory_state(rows[-2])
+            ticks_before = clock.ticks(t_before)
+            _, predicted = predict(ticks_before, ticks - ticks_before, x_before, Q_before, *_start_velocity(rows[-2]))
         log.info("resumed from checkpoint %s at t = %.6g (%d steps done)", checkpoint.path, t, len(rows) - 1)
 
     def next_save(time):
@@ -183,15 +215,17 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
     finest = clock.levels if wall_force is not None else control.finest_level
     status = "completed"
     while ticks < end and status == "completed":
-        U, W = velocity(ticks, x, Q)
+        # GMRES starts from the predictor's solution at this time, O(Δt²) away
+        start = solve(ticks, x, Q, guess=None if predicted is None else predicted.mobility)
+        rows[-1].update(zip(VELOCITY_COLUMNS, [*start.velocity, *start.angular_velocity]))
         level = control.level(gap)
         # a step starts on its own grid and ends by the end of the run
         while ticks % clock.step_ticks(level) or ticks + clock.step_ticks(level) > end:
             level += 1
-        state = heun_step(clock.step_ticks(level), U, W)
+        state = heun_step(clock.step_ticks(level), start)
         while state is None and level < finest:
             level += 1
-            state = heun_step(clock.step_ticks(level), U, W)
+            state = heun_step(clock.step_ticks(level), start)
         if state is None and wall_force is not None:
             raise RuntimeError(f"step size underflow at t = {clock.time(ticks):g}: "
                                "the wall force does not stop the swimmer")
@@ -200,7 +234,7 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
         else:
             dt = clock.time(ticks + clock.step_ticks(level)) - clock.time(ticks)
             ticks += clock.step_ticks(level)
-            x, Q, gap = state
+            (x, Q), gap, predicted = state
             t = clock.time(ticks)
             rows.append(_row(swimmer, t, x, Q, gap, dt, "running"))
             progress.update(t - t0, steps=len(rows) - 1, gap=gap, step=dt)
@@ -209,7 +243,7 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
                 save_at = next_save(t)
     rows[-1]["status"] = status
     progress.finish(clock.time(ticks) - t0, steps=len(rows) - 1, gap=gap, status=status)
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows).drop(columns=list(VELOCITY_COLUMNS))
 
 
 def trajectory_state(row):

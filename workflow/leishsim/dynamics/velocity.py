@@ -84,6 +84,19 @@ def minimum_gap(mesh):
     return float(lowest)
 
 
+@dataclass(frozen=True)
+class Solve:
+    """One instantaneous solve (:func:`instantaneous_solve`).
+
+    velocity, angular_velocity : (3,) lab-frame U and Ω of the flagellar base
+    mobility : its cell-frame :class:`~leishsim.stokes.solve.Mobility`
+    """
+
+    velocity: np.ndarray
+    angular_velocity: np.ndarray
+    mobility: object
+
+
 def instantaneous_velocity(swimmer, t, *, x0, orientation, wall=True, wall_force=None, quadrature=None):
     """Lab-frame (U, Ω) of the flagellar base x0 of a free swimmer at time t.
 
@@ -94,6 +107,34 @@ def instantaneous_velocity(swimmer, t, *, x0, orientation, wall=True, wall_force
     With ``wall``, the no-slip wall is x̂1 = 0 and a configuration that reaches it
     is refused with a ValueError. Solved in the cell frame (module docstring), where
     x0 is the origin: U = Q U_cell, Ω = Q Ω_cell.
+    """
+    solve = instantaneous_solve(swimmer, t, x0=x0, orientation=orientation, wall=wall, wall_force=wall_force,
+                                quadrature=quadrature)
+    return solve.velocity, solve.angular_velocity
+
+
+def single_use_velocity(swimmer, t, *, x0, orientation, quadrature=None):
+    """:func:`instantaneous_velocity` near the wall, without a wall force, of a configuration
+    met once: the Blakelet operator of the placed mesh factorised directly, in the lab
+    frame, and no phase state kept. A phase state's factor pays for itself only when the
+    phase is met again; met once, it costs a factorisation as large and then GMRES
+    iterations besides (a tenth of a phase's time on the near-contact study's 24 × 97
+    flagellum at a gap of 0.007).
+    """
+    orientation = np.asarray(orientation, dtype=float)
+    x0 = np.asarray(x0, dtype=float)
+    mesh = lab_mesh(swimmer, t, x0, orientation)
+    mobility = solve_mobility(mesh, wall=True, centre=x0, deformation_velocity=swimmer.surface_velocity(t) @ orientation.T,
+                              quadrature=quadrature)
+    return mobility.velocity, mobility.angular_velocity
+
+
+def instantaneous_solve(swimmer, t, *, x0, orientation, wall=True, wall_force=None, quadrature=None, guess=None):
+    """:func:`instantaneous_velocity` at (t, x0, orientation), as a :class:`Solve`.
+
+    ``guess``: the cell-frame :class:`~leishsim.stokes.solve.Mobility` of a solve nearby (a
+    :class:`Solve`'s ``mobility``), from which GMRES starts: the same solution to its
+    tolerance (:func:`~leishsim.stokes.solve.solve_preconditioned`), in fewer iterations.
     """
     orientation = np.asarray(orientation, dtype=float)
     x0 = np.asarray(x0, dtype=float)
@@ -113,5 +154,5 @@ def instantaneous_velocity(swimmer, t, *, x0, orientation, wall=True, wall_force
         force, torque = (orientation.T @ load for load in wall_force.force_and_torque(placed, x0))
     layer = state.free_space.near_wall(placed, orientation, quadrature) if wall else state.free_space
     mobility = solve_mobility(state.mesh, wall=wall, centre=np.zeros(3), deformation_velocity=state.deformation_velocity,
-                              force=force, torque=torque, layer=layer, factor=state.free_space_factor)
-    return orientation @ mobility.velocity, orientation @ mobility.angular_velocity
+                              force=force, torque=torque, layer=layer, factor=state.free_space_factor, guess=guess)
+    return Solve(orientation @ mobility.velocity, orientation @ mobility.angular_velocity, mobility)

@@ -179,10 +179,12 @@ GMRES_TOLERANCE = 1e-12
 GMRES_MAX_ITERATIONS = 40
 
 
-def solve_preconditioned(matrix, rhs, factor):
+def solve_preconditioned(matrix, rhs, factor, guess=None):
     """Solve A x = b by GMRES, right-preconditioned with the LU ``factor`` of a nearby
     system (:func:`dense_factor`), or by a fresh LU (:func:`solve_dense`) if it has not
-    converged in :data:`GMRES_MAX_ITERATIONS`.
+    converged in :data:`GMRES_MAX_ITERATIONS`. From a ``guess`` x₀, GMRES solves for the
+    correction, A δ = b − A x₀, to the same absolute residual: a guess that already
+    satisfies A x₀ = b to :data:`GMRES_TOLERANCE` |b| is returned as it is.
 
     GMRES (Saad 2003, *Iterative Methods for Sparse Linear Systems*, §9.3.2, Algorithm 9.5)
     minimises the true residual |b − A M⁻¹ u| over the Krylov space of A M⁻¹, x = M⁻¹ u;
@@ -198,11 +200,16 @@ def solve_preconditioned(matrix, rhs, factor):
     scale = np.linalg.norm(rhs)
     if scale == 0.0:
         return np.zeros(size)
+    start = np.zeros(size) if guess is None else np.asarray(guess, dtype=float)
+    initial = rhs - matrix @ start if guess is not None else rhs
+    initial_norm = np.linalg.norm(initial)
+    if initial_norm <= GMRES_TOLERANCE * scale:
+        return start
     basis = np.empty((GMRES_MAX_ITERATIONS + 1, size))
     hessenberg = np.zeros((GMRES_MAX_ITERATIONS + 1, GMRES_MAX_ITERATIONS))
     cosines, sines = np.empty(GMRES_MAX_ITERATIONS), np.empty(GMRES_MAX_ITERATIONS)
-    residual = np.zeros(GMRES_MAX_ITERATIONS + 1)  # |b| e_1, turned by the Givens rotations
-    basis[0], residual[0] = rhs / scale, scale
+    residual = np.zeros(GMRES_MAX_ITERATIONS + 1)  # |b − A x₀| e_1, turned by the Givens rotations
+    basis[0], residual[0] = initial / initial_norm, initial_norm
     for j in range(GMRES_MAX_ITERATIONS):
         w = matrix @ scipy.linalg.lu_solve(factor, basis[j])
         for _ in range(2):
@@ -223,7 +230,7 @@ def solve_preconditioned(matrix, rhs, factor):
         residual[j] *= cosines[j]
         if abs(residual[j + 1]) <= GMRES_TOLERANCE * scale:  # also on an exact (lucky) breakdown
             coefficients = scipy.linalg.solve_triangular(hessenberg[:j + 1, :j + 1], residual[:j + 1])
-            solution = scipy.linalg.lu_solve(factor, coefficients @ basis[:j + 1])
+            solution = start + scipy.linalg.lu_solve(factor, coefficients @ basis[:j + 1])
             if np.linalg.norm(rhs - matrix @ solution) <= GMRES_TOLERANCE * scale:
                 return solution
             break
@@ -287,7 +294,7 @@ def mobility_system(layer, centre):
 
 
 def solve_mobility(mesh, *, wall, centre, deformation_velocity=None, force=None, torque=None,
-                   background_flow=None, quadrature=None, layer=None, factor=None):
+                   background_flow=None, quadrature=None, layer=None, factor=None, guess=None):
     """The mobility problem: rigid (U, Ω) of a body with prescribed deformation and loads.
 
     Unknowns q (n, 3), U, Ω; equations, µ = 1:
@@ -309,6 +316,7 @@ def solve_mobility(mesh, *, wall, centre, deformation_velocity=None, force=None,
     factor : LU factors of a nearby :func:`mobility_system` (the same body's in free space,
         say), optional: then solved by GMRES preconditioned with them
         (:func:`solve_preconditioned`), else by a fresh LU
+    guess : :class:`Mobility`, optional, the solution of a nearby problem, from which GMRES starts
     """
     if layer is None:
         layer = SingleLayer.assemble(mesh, wall=wall, quadrature=quadrature)
@@ -323,5 +331,10 @@ def solve_mobility(mesh, *, wall, centre, deformation_velocity=None, force=None,
         rhs[3 * n:3 * n + 3] = force
     if torque is not None:
         rhs[3 * n + 3:] = torque
-    solution = solve_dense(system, rhs) if factor is None else solve_preconditioned(system, rhs, factor)
+    if factor is None:
+        solution = solve_dense(system, rhs)
+    else:
+        start = None if guess is None else np.concatenate([guess.density.ravel(), guess.velocity,
+                                                           guess.angular_velocity])
+        solution = solve_preconditioned(system, rhs, factor, start)
     return Mobility(solution[3 * n:3 * n + 3], solution[3 * n + 3:], solution[:3 * n].reshape(n, 3))

@@ -450,12 +450,30 @@ def _model_ridge_offsets(points, normals, line, sigma_px, sweeps=3):
     """Offsets (k,) px along the unit normals (k, 2) from ``points`` (k, 2) to the maxima
     of the model darkness of the curve sampled at ``line`` (m, 2) px, blurred by σ."""
     spacing = np.linalg.norm(np.gradient(line, axis=0), axis=1)
+    line = np.ascontiguousarray(line, dtype=float)
+    return _parabola_steps(lambda at: _chain_darkness(np.ascontiguousarray(at, dtype=float), line, spacing, sigma_px),
+                           points, normals, sweeps)
 
-    def model(at):
-        squared = np.sum((at[:, None, :] - line[None, :, :]) ** 2, axis=2)
-        return np.exp(-0.5 * squared / sigma_px**2) @ spacing
 
-    return _parabola_steps(model, points, normals, sweeps)
+@njit(cache=True)
+def _chain_darkness(at, line, spacing, sigma_px):
+    """The model darkness M(x) = Σ_j Δs_j exp(−|x − c_j|²/2σ²) of a chain of Gaussians at
+    ``line`` (m, 2) px with weights ``spacing`` (m,), at the points ``at`` (k, 2): (k,).
+    Terms below e^−37 (8.5e-17) of the largest are left out, which leaves the sum the same
+    to round-off. A loop, not an (k, m, 2) array of differences: this was the tracker's
+    hottest line, half of its time."""
+    out = np.empty(at.shape[0])
+    cutoff = 74.0 * sigma_px**2
+    for i in range(at.shape[0]):
+        total = 0.0
+        for j in range(line.shape[0]):
+            dx = at[i, 0] - line[j, 0]
+            dy = at[i, 1] - line[j, 1]
+            squared = dx * dx + dy * dy
+            if squared < cutoff:
+                total += spacing[j] * np.exp(-0.5 * squared / sigma_px**2)
+        out[i] = total
+    return out
 
 
 _MIN_KNOT_SPACING_PX = 0.1
@@ -470,8 +488,10 @@ def _resample(points, step_px):
     path turns between them the spline's slope grows as their spacing shrinks.
     """
     knots = [0]
+    xs, ys = points[:, 0].tolist(), points[:, 1].tolist()  # floats: this loop is hot
     for index in range(1, len(points)):
-        if np.linalg.norm(points[index] - points[knots[-1]]) > _MIN_KNOT_SPACING_PX:
+        dx, dy = xs[index] - xs[knots[-1]], ys[index] - ys[knots[-1]]
+        if math.sqrt(dx * dx + dy * dy) > _MIN_KNOT_SPACING_PX:
             knots.append(index)
     if knots[-1] != len(points) - 1:
         if len(knots) > 1:
