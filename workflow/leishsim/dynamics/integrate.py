@@ -13,6 +13,17 @@ O(Δt²) from its state, so its GMRES starts from the predictor's solution
 (:func:`~leishsim.dynamics.velocity.instantaneous_solve`, ``guess``): the same solution to
 the solver's tolerance, in fewer iterations.
 
+Why each step assembles the wall image twice, though it is most of a near-wall solve and
+the two solves at a time level are O(Δt²) apart: solving the second with the first's image
+(O(Δt³) per step, the order of Heun's own error) left the error of the end state at T/20
+(against T/160, the quick mesh, 6 to 10 beats, 2026-12-19) up to 2.6 times Heun's in θ and
+1.8 times in the gap, an image halfway between the predictor and its extrapolated correction
+(errors cancelling to O(Δt⁴)) up to 5.7 times in θ with the wall force, and an
+Adams–Bashforth predictor with the trapezoidal corrector (PECE, error constant 1/12, the
+image shared likewise) 3.6 times Heun's in position in the bulk and 11 times in θ with the
+force. On this problem, where the velocity depends on the state mostly through the fast
+rotation of the cell, Heun's error is the smaller one.
+
 Step size (:class:`StepControl`): near the wall the velocities change over a distance
 comparable with the gap d between the swimmer's lowest point and the wall, so the step
 shrinks with it: Δt is the largest Δt_max/2^k not above clip(Δt_max · d / d_ref, Δt_min,
