@@ -9,7 +9,7 @@ from leishsim.analysis.long_time import (classify, configuration_path, contact_p
                                          run_summary, running_mean_difference, running_period_mean,
                                          start_and_end_meshes, sweep_ends)
 from leishsim.analysis.phase_plane import contact_height
-from leishsim.analysis.run_spec import RunSpec, step_check_runs
+from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
 from leishsim.analysis.runs import run_swimmer
 from leishsim.swimmer.frames import rolled_orientation
 from leishsim.swimmer.morphology import Morphology
@@ -149,6 +149,21 @@ def test_step_check_needs_the_same_run_at_more_steps():
             step_check_runs(runs, production=production, refined=refined)
     with pytest.raises(ValueError, match=r"lacks: \['missing'\]"):
         step_check_runs(runs, production="coarse", refined="missing")
+
+
+def test_a_run_that_is_the_first_part_of_a_longer_one_is_cut_from_the_longest():
+    base = {"mode": "puller", "theta_over_pi": 0.35, "h": 1.4, "wall_force": 1e4, "steps_per_beat": 20}
+    runs = {name: RunSpec.from_config({**base, **changes}) for name, changes in {
+        "long": {"beats": 160}, "sweep/002": {"beats": 60, "body_length": 1.1}, "mid": {"beats": 60},
+        "same_length": {"beats": 160}, "off_grid": {"beats": 10.01},
+        "passive": {"beats": 40, "wall_force": 0.0}, "passive_sweep": {"beats": 60, "wall_force": 0.0,
+                                                                       "body_volume_factor": 1.0},
+        "other_body": {"beats": 20, "body_length": 0.9}, "other_phase": {"beats": 20, "start_phase": 0.5},
+        "other_step": {"beats": 20, "steps_per_beat": 40}}.items()}
+    # body_length 1.1 is the swimmer's own, a volume factor of 1 no change
+    assert prefix_sources(runs, {"body_length": 1.1}) == {"sweep/002": "long", "mid": "long", "same_length": "long",
+                                                           "passive": "passive_sweep"}
+    assert "sweep/002" not in prefix_sources(runs, {"body_length": 1.0})
 
 
 def test_run_summary_reports_the_contact_point_only_for_contact():

@@ -6,10 +6,12 @@ import math
 
 import numpy as np
 import pytest
+from scipy.interpolate import CubicSpline
 from scipy.optimize import minimize_scalar
 from scipy.special import erf, i0e
 
-from leishsim.video.track import LINE_SCALES_UM, TrackingSettings, _follow_tip, _line_scale_px, _unblur
+from leishsim.video.track import (LINE_SCALES_UM, TrackingSettings, _chain_darkness, _follow_tip, _line_scale_px,
+                                  _spline_resample, _unblur)
 
 
 def _gaussian_line_image(sigma_px, size=(160, 160), row=80.0):
@@ -94,3 +96,38 @@ def test_a_trace_that_never_reaches_its_line_level_has_no_tip():
     profile = np.clip(1.0 - 0.12 * (x - 10.0), 0.0, 1.0).astype(np.float32)
     points = np.column_stack([np.arange(10.0, 17.0), np.full(7, 20.0)])
     assert _follow_tip(points, profile, side_px=4.0) is None
+
+
+def _scipy_resample(points, step_px):
+    """The resampling of :func:`_spline_resample` done with scipy's not-a-knot CubicSpline."""
+    chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    fine = CubicSpline(chord, points, axis=0)(np.linspace(0.0, chord[-1], 8 * len(points)))
+    length = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(fine, axis=0), axis=1))])
+    targets = np.arange(0.0, length[-1] + 1e-9, step_px)
+    return np.column_stack([np.interp(targets, length, fine[:, i]) for i in range(2)])
+
+
+@pytest.mark.parametrize("knots", [2, 3, 4, 5, 12, 80])
+def test_the_compiled_spline_is_scipys_not_a_knot_spline(knots):
+    rng = np.random.default_rng(knots)
+    for _ in range(10):
+        t = np.concatenate([[0.0], np.sort(rng.uniform(0.0, 60.0, knots - 1))])
+        points = np.column_stack([t + rng.normal(0.0, 0.3, knots), 8 * np.sin(t / 4) + rng.normal(0.0, 0.3, knots)])
+        expected = _scipy_resample(points, 0.25)
+        resampled = _spline_resample(points, 0.25)
+        assert resampled.shape == expected.shape
+        # measured 2026-12-19: at most 1.0e-13 of the coordinates (elimination without pivoting)
+        assert np.max(np.abs(resampled - expected)) <= 3e-13 * np.max(np.abs(expected))
+
+
+def test_the_chain_darkness_skips_only_the_terms_beyond_its_cutoff():
+    rng = np.random.default_rng(3)
+    s = np.linspace(0.0, 12.0, 300)
+    line = np.column_stack([10 * np.cos(s), 10 * np.sin(s)]) + 40.0  # a spiral-free coil: runs pass near
+    spacing = rng.uniform(0.2, 0.3, len(line))
+    at = rng.uniform(20.0, 60.0, (200, 2))
+    sigma = 1.3
+    squared = ((at[:, None, :] - line[None, :, :]) ** 2).sum(axis=2)
+    terms = np.where(squared < 74.0 * sigma**2, spacing * np.exp(-0.5 * squared / sigma**2), 0.0)
+    expected = np.array([math.fsum(row) for row in terms])
+    assert np.allclose(_chain_darkness(at, line, spacing, sigma), expected, rtol=1e-14, atol=0.0)

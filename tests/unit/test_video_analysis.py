@@ -11,6 +11,7 @@ from leishsim.video.analysis import (
     FIT_PARAMETERS,
     TABLE_ORDER,
     TrackingFailure,
+    _sine_fits,
     analyse_video,
     analyse_traces,
     dominant_frequency,
@@ -77,6 +78,19 @@ def test_sine_fit_recovers_the_single_sine_beat_against_x1():
     assert rms < 1e-6
     model = Beat(amplitude=amplitude, wavelength=2 * np.pi / wavenumber).displacement(x1, fitted_phase) + offset
     np.testing.assert_allclose(model, x2 + 0.3, rtol=0, atol=1e-6)
+
+
+def test_each_wavenumbers_sine_fit_is_the_least_squares_solution():
+    rng = np.random.default_rng(5)
+    x1 = np.sort(rng.uniform(0.0, 8.0, 70))
+    x2 = 1.3 * np.sin(1.7 * x1 + 0.4) + 0.2 + rng.normal(0.0, 0.2, len(x1))
+    wavenumbers = np.array([0.3, 1.0, 1.7, 4.0, 9.0])
+    coefficients, residuals = _sine_fits(x1, x2, wavenumbers)
+    for k, fitted, residual in zip(wavenumbers, coefficients, residuals):
+        design = np.column_stack([np.sin(k * x1), np.cos(k * x1), np.ones_like(x1)])
+        expected, (expected_residual,), _, _ = np.linalg.lstsq(design, x2, rcond=None)
+        np.testing.assert_allclose(fitted, expected, rtol=1e-10, atol=1e-12)
+        assert residual == pytest.approx(expected_residual, rel=1e-10)
 
 
 def test_spectral_peak_is_refined_between_bins():

@@ -2,10 +2,11 @@
 free space far from the wall, mesh convergence, Heun's order, and the wall's refusals."""
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from leishsim.dynamics import StepControl, WallForce, instantaneous_velocity, simulate
-from leishsim.dynamics.integrate import trajectory_state
+from leishsim.dynamics.integrate import trajectory_prefix, trajectory_state
 from leishsim.swimmer.beat import Beat
 from leishsim.swimmer.morphology import Morphology
 from leishsim.swimmer.promastigote import VirtualPromastigote
@@ -135,3 +136,19 @@ def test_a_wall_force_without_a_wall_is_refused():
 def test_unknown_beat_mode_is_refused():
     with pytest.raises(ValueError, match="mode"):
         VirtualPromastigote(beat=Beat(mode="swimmer"))
+
+
+def test_a_shorter_run_is_the_first_part_of_a_longer_one_row_for_row():
+    # the head-on approach cut after 8 of its largest steps, and at 28 (after its contact)
+    step = HEAD_ON["control"].max_step
+    settings = {**HEAD_ON, "duration": 28 * step}
+    full = simulate(COARSE, **settings)
+    short = simulate(COARSE, **{**settings, "duration": 8 * step})
+    assert full["status"].iloc[-1] == "contact" and short["status"].iloc[-1] == "completed"
+    clock = {"control": HEAD_ON["control"], "t0": 0.0, "period": PERIOD}
+    pd.testing.assert_frame_equal(trajectory_prefix(full, duration=8 * step, **clock), short, check_exact=True)
+    pd.testing.assert_frame_equal(trajectory_prefix(full, duration=28 * step, **clock), full, check_exact=True)
+    with pytest.raises(ValueError, match="before t = "):
+        trajectory_prefix(short, duration=28 * step, **clock)
+    with pytest.raises(ValueError, match="grid of the largest step"):
+        trajectory_prefix(full, duration=7.5 * step, **clock)

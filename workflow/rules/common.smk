@@ -1,10 +1,11 @@
 # Shared by every rules file: the job environment and the package sources that each
 # rule lists as inputs, so that editing a module reruns exactly what depends on it.
 import os
+import re
 from pathlib import Path
 
 from leishsim.analysis.phase_plane import FIELD_KEYS, theta_chunks, time_reversal_sources
-from leishsim.analysis.run_spec import RunSpec, step_check_runs
+from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
 from leishsim.import_closure import import_closure
 from leishsim.io import run_table_path
 
@@ -162,6 +163,23 @@ def sweep_member_names(sweep):
 
 def sweep_members(sweep):
     return [run_table_path(name) for name in sweep_member_names(sweep)]
+
+
+# Every run simulated or cut, by the name its table has (run_table_path); one that is the
+# first part of another is cut from it (rule run_prefix, trajectories.smk)
+RUN_SPECS = {
+    **LONG_TIME_RUNS,
+    **{name: spec for sweep, specs in SWEEP_RUNS.items() for name, spec in zip(sweep_member_names(sweep), specs)},
+}
+PREFIX_SOURCES = prefix_sources(RUN_SPECS, config["swimmer"])
+PREFIX_PATTERN = "|".join(re.escape(name) for name in PREFIX_SOURCES) or "(?!)"
+
+
+def prefix_source(wildcards):
+    """The table a cut run is cut from; its own path must be the one its name gives."""
+    if run_table_path(wildcards.prefix) != f"results/{wildcards.folder}/{wildcards.prefix}.parquet":
+        raise ValueError(f"run {wildcards.prefix!r} has no table in results/{wildcards.folder}/")
+    return run_table_path(PREFIX_SOURCES[wildcards.prefix])
 
 
 def long_time_specs(names):

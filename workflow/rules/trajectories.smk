@@ -72,6 +72,34 @@ rule long_time_run:
         "../scripts/long_time_run.py"
 
 
+# A run that is the first part of another (common.smk: PREFIX_SOURCES) is cut from it; the
+# rules that simulate give way to this one for those runs.
+ruleorder: run_prefix > long_time_run
+ruleorder: run_prefix > sweep_member
+
+
+rule run_prefix:
+    input:
+        source=lambda wildcards: prefix_source(wildcards),
+        sources=script_sources("run_prefix.py"),
+    output:
+        "results/{folder}/{prefix}.parquet",
+    wildcard_constraints:
+        folder="trajectories|sweeps",
+        prefix=PREFIX_PATTERN,
+    params:
+        swimmer=config["swimmer"],
+        beat=config["beat"],
+        run=lambda wildcards: RUN_SPECS[wildcards.prefix].as_config(),
+        source=lambda wildcards: PREFIX_SOURCES[wildcards.prefix],
+    log:
+        "results/logs/prefixes/{folder}/{prefix}.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/run_prefix.py"
+
+
 rule long_time_movie:
     input:
         trajectory=rules.long_time_run.output[0],

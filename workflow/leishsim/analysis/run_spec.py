@@ -122,3 +122,37 @@ def step_check_runs(runs, *, production, refined):
         raise ValueError(f"the step check's runs {production!r} and {refined!r} must differ in steps_per_beat "
                          f"and beats alone, {refined!r} with more steps per beat")
     return coarse, fine
+
+
+def prefix_sources(runs, swimmer):
+    """{name: source} for each run of ``runs`` ({name: RunSpec}) that is the first part of
+    another, its source: the same swimmer, start, force and step, only fewer beats.
+
+    Such a run need not be simulated: the integrator's steps do not depend on the run's
+    length, so its trajectory is the source's cut at its end
+    (:func:`leishsim.analysis.runs.run_prefix`), to the bit. That holds when the run ends
+    on the grid of the largest step (beats × steps_per_beat whole), where every step the
+    source takes lands rather than passes; a run that ends elsewhere is simulated. A body
+    change that changes nothing (``body_length`` equal to the ``swimmer`` config's, a
+    ``body_volume_factor`` of 1) counts as none. The source is the longest of its group,
+    the first by name among equals, and is never itself a prefix.
+    """
+    groups = {}
+    for name, spec in runs.items():
+        config = spec.as_config()
+        if config.get("body_length") == swimmer.get("body_length"):
+            config.pop("body_length")
+        if config.get("body_volume_factor") == 1.0:
+            config.pop("body_volume_factor")
+        config.pop("beats")
+        groups.setdefault(tuple(sorted(config.items())), []).append(name)
+    sources = {}
+    for names in groups.values():
+        source = max(sorted(names), key=lambda name: runs[name].beats)
+        for name in names:
+            spec = runs[name]
+            on_grid = math.isclose(spec.beats * spec.steps_per_beat, round(spec.beats * spec.steps_per_beat),
+                                   rel_tol=0.0, abs_tol=1e-9)
+            if name != source and on_grid:
+                sources[name] = source
+    return sources

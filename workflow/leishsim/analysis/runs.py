@@ -4,6 +4,7 @@ import numpy as np
 
 from leishsim.analysis.run_spec import RunSpec
 from leishsim.dynamics import StepControl, WallForce, simulate
+from leishsim.dynamics.integrate import trajectory_prefix
 from leishsim.swimmer.frames import rolled_orientation
 from leishsim.swimmer.morphology import Morphology
 from leishsim.swimmer.promastigote import VirtualPromastigote
@@ -36,12 +37,24 @@ def simulate_run(cell, run, *, checkpoint=None):
     :class:`~leishsim.dynamics.checkpoint.Checkpoint` to resume from and save to.
     """
     x0 = np.array([run.h, 0.0, 0.0])
-    max_step = cell.period / run.steps_per_beat
-    control = StepControl(max_step=max_step, min_step=max_step / 1000.0)
     force = WallForce(run.wall_force) if run.wall_force > 0 else None
     return simulate(cell, x0=x0, orientation=rolled_orientation(run.theta, run.roll),
-                    duration=run.beats * cell.period, t0=run.start_phase * cell.period, control=control,
+                    duration=run.beats * cell.period, t0=run.start_phase * cell.period, control=_control(cell, run),
                     wall=True, wall_force=force, checkpoint=checkpoint)
+
+
+def run_prefix(trajectory, cell, run):
+    """The trajectory of ``run`` cut from the trajectory of a longer run of which it is the
+    first part (:func:`~leishsim.analysis.run_spec.prefix_sources`), row for row what
+    :func:`simulate_run` gives (:func:`~leishsim.dynamics.integrate.trajectory_prefix`)."""
+    return trajectory_prefix(trajectory, duration=run.beats * cell.period, control=_control(cell, run),
+                             t0=run.start_phase * cell.period, period=cell.period)
+
+
+def _control(cell, run):
+    """The step control of a run: steps of at most T/steps_per_beat, and down to a thousandth of it."""
+    max_step = cell.period / run.steps_per_beat
+    return StepControl(max_step=max_step, min_step=max_step / 1000.0)
 
 
 def swimmer_of(parameters):

@@ -257,6 +257,31 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
     return pd.DataFrame(rows).drop(columns=list(VELOCITY_COLUMNS))
 
 
+def trajectory_prefix(trajectory, *, duration, control, t0, period):
+    """The rows of a trajectory of :func:`simulate` that a run of the same start and step
+    control for the shorter ``duration`` would have: those up to t0 + duration, the last
+    one "completed", or all of them if the trajectory ended in contact before.
+
+    Exact, row for row, when the end is on the grid of the largest step (a whole number of
+    Δt_max): every step starts on its own grid, so it lands on that end rather than passing
+    it, and no step before depends on where the run ends. A ValueError otherwise, and for a
+    trajectory that completed before the end.
+    """
+    clock = _Clock(control, t0, period)
+    end = clock.ticks(float(t0) + float(duration))
+    if end % clock.step_ticks(0):
+        raise ValueError(f"a run of duration {duration:g} does not end on the grid of the largest step "
+                         f"{control.max_step:g}, so it is not the first part of a longer run")
+    ticks = np.array([clock.ticks(t) for t in trajectory["t"]])
+    prefix = trajectory[ticks <= end].reset_index(drop=True)
+    if ticks[len(prefix) - 1] == end:
+        prefix.loc[len(prefix) - 1, "status"] = "completed"
+    elif trajectory["status"].iloc[-1] != "contact":
+        raise ValueError(f"the trajectory ends at t = {trajectory['t'].iloc[-1]:g} ({trajectory['status'].iloc[-1]}), "
+                         f"before t = {clock.time(end):g}")
+    return prefix
+
+
 def trajectory_state(row):
     """(t, x0 (3,), Q (3, 3)) of one row of a trajectory table."""
     x0 = np.array([row["x0_1"], row["x0_2"], row["x0_3"]])

@@ -35,6 +35,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
+from numba import njit
 from scipy.optimize import minimize_scalar
 
 from leishsim.video.io import read_video
@@ -244,6 +245,7 @@ def fit_sine(x1, x2, wavelengths=(1.0, 30.0)):
     linear in (A cos φ, A sin φ, c) for each k; k is found by a scan of wavelengths in
     ``wavelengths`` (µm) and refined by Brent's method.
     """
+    x1, x2 = np.ascontiguousarray(x1, dtype=float), np.ascontiguousarray(x2, dtype=float)
     grid = 2 * np.pi / np.geomspace(wavelengths[1], wavelengths[0], 120)
     values = _sine_fits(x1, x2, grid)[1]
     best = int(np.argmin(values))
@@ -254,16 +256,48 @@ def fit_sine(x1, x2, wavelengths=(1.0, 30.0)):
     return np.hypot(a, b), k, np.arctan2(b, a), c + b, np.sqrt(residual / len(x1))
 
 
+@njit(cache=True)
 def _sine_fits(x1, x2, wavenumbers):
     """The least-squares (A cos φ, A sin φ, c) of x2 ≈ A sin(k x1 + φ) + c at each k, and the
-    residual sum of squares: (K, 3) and (K,). All k at once (a batch of 3 × 3 normal
-    equations), the form the scan over 120 wavenumbers per frame needs to be fast."""
-    phases = np.outer(wavenumbers, x1)
-    design = np.stack([np.sin(phases), np.cos(phases), np.ones_like(phases)], axis=-1)  # (K, N, 3)
-    gram = np.einsum("kni,knj->kij", design, design)
-    coefficients = np.linalg.solve(gram, np.einsum("kni,n->ki", design, x2)[..., None])[..., 0]
-    residual = np.einsum("kni,ki->kn", design, coefficients) - x2
-    return coefficients, np.einsum("kn,kn->k", residual, residual)
+    residual sum of squares: (K, 3) and (K,). Each k's 3 × 3 normal equations are solved by
+    Gaussian elimination with partial pivoting, in a compiled loop: the scan over 120
+    wavenumbers and the Brent steps of every frame made this a tenth of the tracker's time
+    in NumPy."""
+    n = x1.shape[0]
+    coefficients = np.empty((wavenumbers.shape[0], 3))
+    residuals = np.empty(wavenumbers.shape[0])
+    design = np.empty((n, 3))
+    for index in range(wavenumbers.shape[0]):
+        for point in range(n):
+            phase = wavenumbers[index] * x1[point]
+            design[point, 0], design[point, 1], design[point, 2] = np.sin(phase), np.cos(phase), 1.0
+        system = np.zeros((3, 4))  # the normal equations' matrix, then their right-hand side
+        for point in range(n):
+            for i in range(3):
+                for j in range(3):
+                    system[i, j] += design[point, i] * design[point, j]
+                system[i, 3] += design[point, i] * x2[point]
+        for column in range(3):
+            pivot = column + np.argmax(np.abs(system[column:, column]))
+            for j in range(4):
+                system[column, j], system[pivot, j] = system[pivot, j], system[column, j]
+            for row in range(column + 1, 3):
+                factor = system[row, column] / system[column, column]
+                for j in range(column, 4):
+                    system[row, j] -= factor * system[column, j]
+        for row in range(2, -1, -1):
+            value = system[row, 3]
+            for j in range(row + 1, 3):
+                value -= system[row, j] * coefficients[index, j]
+            coefficients[index, row] = value / system[row, row]
+        total = 0.0
+        for point in range(n):
+            misfit = -x2[point]
+            for i in range(3):
+                misfit += design[point, i] * coefficients[index, i]
+            total += misfit * misfit
+        residuals[index] = total
+    return coefficients, residuals
 
 
 def tracking_tables(analysis):

@@ -35,7 +35,6 @@ from dataclasses import dataclass, replace
 import cv2
 import numpy as np
 from numba import njit
-from scipy.interpolate import CubicSpline
 
 #: arclength step of the resampled flagellum, µm
 ARCLENGTH_STEP_UM = 0.25
@@ -281,8 +280,8 @@ def _longest_path_from(skeleton, body_zone):
     if len(xs) == 0:
         return None
     body_y, body_x = np.nonzero(body_zone)
-    distance = np.min((xs[:, None] - body_x[None, :]) ** 2 + (ys[:, None] - body_y[None, :]) ** 2, axis=1)
-    start = (ys[np.argmin(distance)], xs[np.argmin(distance)])
+    nearest = _nearest_to(xs, ys, body_x, body_y)
+    start = (ys[nearest], xs[nearest])
     parent = {start: None}
     queue = deque([start])
     last = start
@@ -301,6 +300,18 @@ def _longest_path_from(skeleton, body_zone):
         path.append((node[1], node[0]))
         node = parent[node]
     return np.array(path[::-1])
+
+
+@njit(cache=True)
+def _nearest_to(xs, ys, zone_x, zone_y):
+    """Index of the first of the pixels (xs, ys) (k,) nearest to any of (zone_x, zone_y) (z,)."""
+    best, nearest = np.inf, 0
+    for i in range(xs.shape[0]):
+        for j in range(zone_x.shape[0]):
+            squared = (xs[i] - zone_x[j]) ** 2 + (ys[i] - zone_y[j]) ** 2
+            if squared < best:
+                best, nearest = squared, i
+    return nearest
 
 
 def _normals(points):
@@ -455,23 +466,44 @@ def _model_ridge_offsets(points, normals, line, sigma_px, sweeps=3):
                            points, normals, sweeps)
 
 
+#: the model line's points are visited in runs of this many, each skipped whole when its
+#: bounding box lies beyond the cutoff of :func:`_chain_darkness`
+_CHAIN_RUN = 16
+
+
 @njit(cache=True)
 def _chain_darkness(at, line, spacing, sigma_px):
     """The model darkness M(x) = Σ_j Δs_j exp(−|x − c_j|²/2σ²) of a chain of Gaussians at
     ``line`` (m, 2) px with weights ``spacing`` (m,), at the points ``at`` (k, 2): (k,).
     Terms below e^−37 (8.5e-17) of the largest are left out, which leaves the sum the same
     to round-off. A loop, not an (k, m, 2) array of differences: this was the tracker's
-    hottest line, half of its time."""
+    hottest line, half of its time. A run of :data:`_CHAIN_RUN` points whose bounding box
+    is beyond the cutoff is skipped without visiting its points: rounding is monotonic,
+    so each of its terms would have been left out too, and the sum is the same to the bit.
+    """
+    m = line.shape[0]
+    runs = (m + _CHAIN_RUN - 1) // _CHAIN_RUN
+    box = np.empty((runs, 4))  # x min, x max, y min, y max
+    for r in range(runs):
+        part = line[r * _CHAIN_RUN:min(m, (r + 1) * _CHAIN_RUN)]
+        box[r, 0], box[r, 1] = part[:, 0].min(), part[:, 0].max()
+        box[r, 2], box[r, 3] = part[:, 1].min(), part[:, 1].max()
     out = np.empty(at.shape[0])
     cutoff = 74.0 * sigma_px**2
     for i in range(at.shape[0]):
+        x, y = at[i, 0], at[i, 1]
         total = 0.0
-        for j in range(line.shape[0]):
-            dx = at[i, 0] - line[j, 0]
-            dy = at[i, 1] - line[j, 1]
-            squared = dx * dx + dy * dy
-            if squared < cutoff:
-                total += spacing[j] * np.exp(-0.5 * squared / sigma_px**2)
+        for r in range(runs):
+            gap_x = max(box[r, 0] - x, x - box[r, 1], 0.0)
+            gap_y = max(box[r, 2] - y, y - box[r, 3], 0.0)
+            if gap_x * gap_x + gap_y * gap_y >= cutoff:
+                continue
+            for j in range(r * _CHAIN_RUN, min(m, (r + 1) * _CHAIN_RUN)):
+                dx = x - line[j, 0]
+                dy = y - line[j, 1]
+                squared = dx * dx + dy * dy
+                if squared < cutoff:
+                    total += spacing[j] * np.exp(-0.5 * squared / sigma_px**2)
         out[i] = total
     return out
 
@@ -485,7 +517,8 @@ def _resample(points, step_px):
 
     Points closer than ``_MIN_KNOT_SPACING_PX`` to the previous knot are left out (the last
     point is kept in place of its predecessor): such knots carry no shape, and where the
-    path turns between them the spline's slope grows as their spacing shrinks.
+    path turns between them the spline's slope grows as their spacing shrinks. The spline
+    is :func:`_spline_resample`'s.
     """
     knots = [0]
     xs, ys = points[:, 0].tolist(), points[:, 1].tolist()  # floats: this loop is hot
@@ -498,10 +531,85 @@ def _resample(points, step_px):
             knots[-1] = len(points) - 1
         else:
             knots.append(len(points) - 1)
-    points = points[knots]
-    chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-    spline = CubicSpline(chord, points, axis=0)
-    fine = spline(np.linspace(0.0, chord[-1], 8 * len(points)))
-    length = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(fine, axis=0), axis=1))])
+    return _spline_resample(np.ascontiguousarray(points[knots], dtype=float), float(step_px))
+
+
+@njit(cache=True)
+def _spline_resample(points, step_px):
+    """The not-a-knot cubic spline through ``points`` (n, 2), n ≥ 2, parametrised by chord
+    length, resampled at equal arclength steps of ``step_px`` from its start: (k, 2).
+
+    The spline (de Boor 2001, *A Practical Guide to Splines*, ch. IV) has a continuous third
+    derivative at the second and the last but one knot; its slopes s_i at the knots solve
+    the tridiagonal system of C² continuity,
+    Δ_i s_(i−1) + 2(Δ_(i−1) + Δ_i) s_i + Δ_(i−1) s_(i+1) = 3(Δ_i m_(i−1) + Δ_(i−1) m_i),
+    with Δ_i the chord lengths and m_i the chords' slopes, closed by the two not-a-knot
+    rows (eliminated without pivoting: after the first row the system is diagonally
+    dominant). Through two points it is the line, through three the parabola. The same
+    spline as ``scipy.interpolate.CubicSpline``'s default, to round-off (unit test), in a
+    compiled loop: scipy's set-up was a fifth of the tracker's time. The arclength is
+    measured on the spline evaluated at 8n points, between which it is linear.
+    """
+    n = points.shape[0]
+    dx = np.empty(n - 1)
+    slope = np.empty((n - 1, 2))
+    for i in range(n - 1):
+        dx[i] = math.sqrt((points[i + 1, 0] - points[i, 0]) ** 2 + (points[i + 1, 1] - points[i, 1]) ** 2)
+        for d in range(2):
+            slope[i, d] = (points[i + 1, d] - points[i, d]) / dx[i]
+    x = np.empty(n)
+    x[0] = 0.0
+    for i in range(n - 1):
+        x[i + 1] = x[i] + dx[i]
+    s = np.empty((n, 2))
+    if n == 2:
+        s[0], s[1] = slope[0], slope[0]
+    elif n == 3:
+        # the parabola's slopes: m_0 ± its second derivative's share across each chord
+        curvature = (slope[1] - slope[0]) / (dx[0] + dx[1])
+        s[0] = slope[0] - dx[0] * curvature
+        s[1] = slope[0] + dx[0] * curvature
+        s[2] = slope[1] + dx[1] * curvature
+    else:
+        lower, diagonal, upper = np.zeros(n), np.empty(n), np.zeros(n)
+        rhs = np.empty((n, 2))
+        span = x[2] - x[0]
+        diagonal[0], upper[0] = dx[1], span
+        rhs[0] = ((dx[0] + 2.0 * span) * dx[1] * slope[0] + dx[0] ** 2 * slope[1]) / span
+        for i in range(1, n - 1):
+            lower[i], diagonal[i], upper[i] = dx[i], 2.0 * (dx[i - 1] + dx[i]), dx[i - 1]
+            rhs[i] = 3.0 * (dx[i] * slope[i - 1] + dx[i - 1] * slope[i])
+        span = x[n - 1] - x[n - 3]
+        lower[n - 1], diagonal[n - 1] = span, dx[n - 3]
+        rhs[n - 1] = (dx[n - 2] ** 2 * slope[n - 3] + (2.0 * span + dx[n - 2]) * dx[n - 3] * slope[n - 2]) / span
+        for i in range(1, n):  # forward elimination, then back substitution
+            factor = lower[i] / diagonal[i - 1]
+            diagonal[i] -= factor * upper[i - 1]
+            rhs[i] -= factor * rhs[i - 1]
+        s[n - 1] = rhs[n - 1] / diagonal[n - 1]
+        for i in range(n - 2, -1, -1):
+            s[i] = (rhs[i] - upper[i] * s[i + 1]) / diagonal[i]
+    # the cubic on chord i in powers of the distance u from its start, c0 + c1 u + c2 u² + c3 u³
+    samples = 8 * n
+    fine = np.empty((samples, 2))
+    interval = 0
+    spacing = x[n - 1] / (samples - 1)
+    for k in range(samples):
+        at = k * spacing if k < samples - 1 else x[n - 1]  # as np.linspace
+        while interval < n - 2 and at >= x[interval + 1]:
+            interval += 1
+        u = at - x[interval]
+        h = dx[interval]
+        for d in range(2):
+            excess = (s[interval, d] + s[interval + 1, d] - 2.0 * slope[interval, d]) / h
+            fine[k, d] = points[interval, d] + u * (s[interval, d] + u * (
+                (slope[interval, d] - s[interval, d]) / h - excess + u * excess / h))
+    length = np.empty(samples)
+    length[0] = 0.0
+    for k in range(1, samples):
+        length[k] = length[k - 1] + math.sqrt((fine[k, 0] - fine[k - 1, 0]) ** 2 + (fine[k, 1] - fine[k - 1, 1]) ** 2)
     targets = np.arange(0.0, length[-1] + 1e-9, step_px)
-    return np.column_stack([np.interp(targets, length, fine[:, i]) for i in range(2)])
+    out = np.empty((len(targets), 2))
+    for d in range(2):
+        out[:, d] = np.interp(targets, length, fine[:, d])
+    return out
