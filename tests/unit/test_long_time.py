@@ -151,17 +151,19 @@ def test_step_check_needs_the_same_run_at_more_steps():
         step_check_runs(runs, production="coarse", refined="missing")
 
 
-def test_a_run_that_is_the_first_part_of_a_longer_one_is_cut_from_the_longest():
+def test_a_run_that_is_the_first_part_of_a_longer_one_is_cut_from_the_shortest_one_long_enough():
     base = {"mode": "puller", "theta_over_pi": 0.35, "h": 1.4, "wall_force": 1e4, "steps_per_beat": 20}
     runs = {name: RunSpec.from_config({**base, **changes}) for name, changes in {
-        "long": {"beats": 160}, "sweep/002": {"beats": 60, "body_length": 1.1}, "mid": {"beats": 60},
-        "same_length": {"beats": 160}, "off_grid": {"beats": 10.01},
+        "long": {"beats": 160}, "same_length": {"beats": 160}, "sweep/002": {"beats": 60, "body_length": 1.1},
+        "mid": {"beats": 60}, "short": {"beats": 40}, "shorter": {"beats": 25}, "off_grid": {"beats": 20.01},
         "passive": {"beats": 40, "wall_force": 0.0}, "passive_sweep": {"beats": 60, "wall_force": 0.0,
                                                                        "body_volume_factor": 1.0},
         "other_body": {"beats": 20, "body_length": 0.9}, "other_phase": {"beats": 20, "start_phase": 0.5},
         "other_step": {"beats": 20, "steps_per_beat": 40}}.items()}
-    # body_length 1.1 is the swimmer's own, a volume factor of 1 no change
-    assert prefix_sources(runs, {"body_length": 1.1}) == {"sweep/002": "long", "mid": "long", "same_length": "long",
+    # body_length 1.1 is the swimmer's own, a volume factor of 1 no change; "mid" (60) is
+    # more than twice shorter than "long" (160), so it is simulated, and the shorter runs
+    # are cut from it; "shorter" (25) is more than twice shorter than "mid" and simulated
+    assert prefix_sources(runs, {"body_length": 1.1}) == {"same_length": "long", "sweep/002": "mid", "short": "mid",
                                                            "passive": "passive_sweep"}
     assert "sweep/002" not in prefix_sources(runs, {"body_length": 1.0})
 

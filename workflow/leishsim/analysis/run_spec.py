@@ -124,9 +124,15 @@ def step_check_runs(runs, *, production, refined):
     return coarse, fine
 
 
+#: a run is cut only from a run at most this many times as long, so that building it alone
+#: (naming its file) costs at most that many times its own simulation
+PREFIX_MAX_RATIO = 2.0
+
+
 def prefix_sources(runs, swimmer):
     """{name: source} for each run of ``runs`` ({name: RunSpec}) that is the first part of
-    another, its source: the same swimmer, start, force and step, only fewer beats.
+    another, its source: the same swimmer, start, start phase, force and step, only fewer
+    beats, and at most :data:`PREFIX_MAX_RATIO` times fewer.
 
     Such a run need not be simulated: the integrator's steps do not depend on the run's
     length, so its trajectory is the source's cut at its end
@@ -134,8 +140,9 @@ def prefix_sources(runs, swimmer):
     on the grid of the largest step (beats × steps_per_beat whole), where every step the
     source takes lands rather than passes; a run that ends elsewhere is simulated. A body
     change that changes nothing (``body_length`` equal to the ``swimmer`` config's, a
-    ``body_volume_factor`` of 1) counts as none. The source is the longest of its group,
-    the first by name among equals, and is never itself a prefix.
+    ``body_volume_factor`` of 1) counts as none. From the longest run of a group down
+    (by name among equals), each run is cut from the shortest simulated run at least as
+    long, if that one is short enough, and is simulated otherwise; a source is never cut.
     """
     groups = {}
     for name, spec in runs.items():
@@ -148,11 +155,14 @@ def prefix_sources(runs, swimmer):
         groups.setdefault(tuple(sorted(config.items())), []).append(name)
     sources = {}
     for names in groups.values():
-        source = max(sorted(names), key=lambda name: runs[name].beats)
-        for name in names:
+        longest_first = sorted(names, key=lambda name: (-runs[name].beats, name))
+        simulated = longest_first[0]  # the shortest simulated run so far
+        for name in longest_first[1:]:
             spec = runs[name]
             on_grid = math.isclose(spec.beats * spec.steps_per_beat, round(spec.beats * spec.steps_per_beat),
                                    rel_tol=0.0, abs_tol=1e-9)
-            if name != source and on_grid:
-                sources[name] = source
+            if on_grid and runs[simulated].beats <= PREFIX_MAX_RATIO * spec.beats:
+                sources[name] = simulated
+            else:
+                simulated = name
     return sources
