@@ -1,0 +1,77 @@
+"""Benchmark: this checkout's tracker against another checkout's, frame by frame in turn.
+
+On these machines the speed drifts within minutes, so two runs one after the other do not
+compare. Here both trackers run in one process: the other checkout's package is copied
+under the name ``leishsim_other`` and each frame of the paper population's first videos is
+traced by one and then the other (``track_frame``, then ``fit_sine`` of its waveform), one
+thread each. Prints the seconds of each and their ratio, after a warm-up that compiles both.
+Run: python tests/benchmarks/tracker_ab.py OTHER_CHECKOUT [videos, default 3]
+"""
+
+import os
+import re
+import shutil
+import sys
+import tempfile
+import time
+from importlib import import_module
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import cv2  # noqa: E402
+import numba  # noqa: E402
+
+from leishsim.video.population import population_video  # noqa: E402
+from leishsim.video.synth import render_video  # noqa: E402
+
+SETTINGS = {"seed": 2019, "conditions": {"default": {}}}
+
+
+def other_package(checkout, folder):
+    """Import the package of ``checkout`` as ``leishsim_other`` from a renamed copy in ``folder``."""
+    copy = Path(folder) / "leishsim_other"
+    shutil.copytree(Path(checkout) / "workflow" / "leishsim", copy, ignore=shutil.ignore_patterns("__pycache__"))
+    for path in copy.rglob("*.py"):
+        path.write_text(re.sub(r"\bleishsim\b", "leishsim_other", path.read_text()))
+    sys.path.insert(0, str(folder))
+    return import_module("leishsim_other.video.track"), import_module("leishsim_other.video.analysis")
+
+
+def trace(track, analysis, frame, um_per_px, settings):
+    """Seconds of ``track_frame`` and of ``fit_sine`` on its waveform (0 if it did not track)."""
+    start = time.perf_counter()
+    result = track.track_frame(frame, um_per_px, settings)
+    traced = time.perf_counter()
+    if result.ok:
+        analysis.fit_sine(result.waveform[:, 0], result.waveform[:, 1])
+    return traced - start, time.perf_counter() - traced
+
+
+def main(checkout, videos=3):
+    cv2.setNumThreads(1)
+    numba.set_num_threads(1)
+    track, analysis = import_module("leishsim.video.track"), import_module("leishsim.video.analysis")
+    with tempfile.TemporaryDirectory() as folder:
+        other_track, other_analysis = other_package(checkout, folder)
+        totals = {"this": [0.0, 0.0], "other": [0.0, 0.0]}
+        for index in range(videos):
+            cell, imaging, seed, _ = population_video(SETTINGS, "default", f"cell_{index:03d}")
+            frames, _ = render_video(cell, imaging, seed)
+            scale = track.line_scale_um(frames, imaging.um_per_px)
+            versions = {"this": (track, analysis, track.TrackingSettings(ridge_scale_um=scale)),
+                        "other": (other_track, other_analysis, other_track.TrackingSettings(ridge_scale_um=scale))}
+            for k, frame in enumerate(frames):
+                for label, (module, fits, settings) in versions.items():
+                    seconds = trace(module, fits, frame, imaging.um_per_px, settings)
+                    if index or k >= 3:  # the first frames compile
+                        totals[label] = [a + b for a, b in zip(totals[label], seconds)]
+    for label, (traced, fitted) in totals.items():
+        print(f"{label} checkout: track_frame {traced:.2f} s, fit_sine {fitted:.2f} s over {videos} videos")
+    ratios = [other / this for other, this in zip(totals["other"], totals["this"])]
+    print(f"other / this: track_frame {ratios[0]:.2f}, fit_sine {ratios[1]:.2f}, "
+          f"both {sum(totals['other']) / sum(totals['this']):.2f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], *(int(argument) for argument in sys.argv[2:]))
