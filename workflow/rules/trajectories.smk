@@ -80,7 +80,7 @@ ruleorder: run_prefix > sweep_member
 
 rule run_prefix:
     input:
-        source=lambda wildcards: prefix_source(wildcards),
+        source=prefix_source,
         sources=script_sources("run_prefix.py"),
     output:
         "results/{folder}/{prefix}.parquet",
