@@ -65,6 +65,7 @@ rule all:
         rules.user_videos_table.output if config["videos"] else [],
         rules.population_behaviour_table.output,
         rules.population_behaviour_figure.output,
+        rules.findings_table.output,
         rules.paper_values.output,
         rules.manuscript.output if HAVE_TEX else [],
     default_target: True

@@ -99,14 +99,21 @@ long_time:
                                 wall_force: 10000.0}
     pusher_arriving_half_step: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 20, wall_force: 10000.0,
                                 steps_per_beat: 40}
+    # the pusher of 1/100 the body volume from the start of pusher_no_force, without and with the force
+    pusher_no_force_reduced: {mode: pusher, theta_over_pi: 0.5, h: 0.5, body_volume_factor: 0.01, beats: 150,
+                              wall_force: 0.0}
+    pusher_force_reduced: {mode: pusher, theta_over_pi: 0.5, h: 0.5, body_volume_factor: 0.01, beats: 150,
+                           wall_force: 10000.0}
     # beat-plane alignment (§3.2): tip first and parallel, roll 0.1π and 0.25π, default body and
-    # 1/100 of its volume, with and without the force; one of them at half the step
+    # 1/100 of its volume, with and without the force; one of them at half and a quarter of the step
     alignment_tip_roll10_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                          beats: 60, wall_force: 10000.0}
     alignment_tip_roll10_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                            beats: 60, wall_force: 0.0}
     alignment_tip_roll10_default_force_half_step: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                                    beats: 60, wall_force: 10000.0, steps_per_beat: 40}
+    alignment_tip_roll10_default_force_quarter_step: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                                      beats: 60, wall_force: 10000.0, steps_per_beat: 80}
     alignment_tip_roll10_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                          body_volume_factor: 0.01, beats: 60, wall_force: 10000.0}
     alignment_tip_roll10_reduced_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
@@ -137,10 +144,11 @@ long_time:
                                                 body_volume_factor: 0.01, beats: 60, wall_force: 0.0}
   trajectory_figure: [puller_parallel, deflection_tip_first, pusher_parallel]
   pusher_figure: [pusher_no_force, pusher_arriving, pusher_arriving_half_beat, pusher_arriving_half_step,
-                  pusher_parallel]
+                  pusher_parallel, pusher_no_force_reduced, pusher_force_reduced]
   step_check:
     - {production: pusher_arriving, refined: pusher_arriving_half_step}
-    - {production: alignment_tip_roll10_default_force, refined: alignment_tip_roll10_default_force_half_step}
+    - {production: alignment_tip_roll10_default_force, refined: alignment_tip_roll10_default_force_half_step,
+       finest: alignment_tip_roll10_default_force_quarter_step}
   alignment_figure: [
     alignment_tip_roll10_default_force,
     alignment_tip_roll10_default_passive,

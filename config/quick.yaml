@@ -72,10 +72,16 @@ long_time:
                                 wall_force: 10000.0}
     pusher_arriving_half_step: {mode: pusher, theta_over_pi: 0.55, h: 0.8, beats: 1.5, wall_force: 10000.0,
                                 steps_per_beat: 12}
+    pusher_no_force_reduced: {mode: pusher, theta_over_pi: 0.5, h: 0.6, body_volume_factor: 0.01, beats: 1,
+                              wall_force: 0.0}
+    pusher_force_reduced: {mode: pusher, theta_over_pi: 0.5, h: 0.6, body_volume_factor: 0.01, beats: 1,
+                           wall_force: 10000.0}
     alignment_tip_roll10_default_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                          beats: 1.5, wall_force: 10000.0}
     alignment_tip_roll10_default_force_half_step: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                                    beats: 1.5, wall_force: 10000.0, steps_per_beat: 12}
+    alignment_tip_roll10_default_force_quarter_step: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
+                                                      beats: 1.5, wall_force: 10000.0, steps_per_beat: 24}
     alignment_tip_roll10_default_passive: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,
                                            beats: 0.25, wall_force: 0.0}
     alignment_tip_roll10_reduced_force: {mode: puller, theta_over_pi: 0.35, h: 1.4, roll_over_pi: 0.1,

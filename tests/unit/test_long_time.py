@@ -7,7 +7,7 @@ import pytest
 
 from leishsim.analysis.long_time import (classify, configuration_path, contact_point,
                                          run_summary, running_mean_difference, running_period_mean,
-                                         start_and_end_meshes, sweep_ends)
+                                         start_and_end_meshes, step_check, sweep_ends, window_drifts)
 from leishsim.analysis.phase_plane import contact_height
 from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
 from leishsim.analysis.runs import run_swimmer
@@ -71,6 +71,40 @@ def test_running_mean_difference_measures_the_gap_between_two_runs():
     assert difference["max_difference_theta_over_pi"] < 1e-12 and difference["max_difference_roll_over_pi"] < 1e-12
     with pytest.raises(ValueError, match="more than one period"):
         running_mean_difference(run, table(t[:10], 0.8 + wobble[:10], np.ones(10)), PERIOD)
+
+
+def test_three_steps_give_the_order_and_the_extrapolated_roll_drift():
+    """Runs whose roll drifts linearly, by 0.3 + 2/N² (π) over their common span at N steps
+    a beat: the observed order is 2 and the extrapolated drift 0.3 π; two runs give neither."""
+    t = np.linspace(0.0, 6 * PERIOD, 601)
+    wobble = 0.02 * np.sin(2 * np.pi * t / PERIOD)
+    span = 5 * PERIOD  # the running means cover [T/2, 5.5 T]
+    runs = [table(t, 0.8 + wobble, np.full_like(t, 1.5), 0.1 + wobble + np.pi * (0.3 + 2 / steps**2) * t / span)
+            for steps in (20, 40, 80)]
+    check = step_check(runs, [20, 40, 80], PERIOD)
+    assert check["drift_beats"] == pytest.approx(5.5, abs=0.02)
+    drifts = [check[f"{run}_roll_drift_over_pi"] for run in ("production", "refined", "finest")]
+    assert drifts == pytest.approx([(0.3 + 2 / steps**2) * 5.5 / 5 for steps in (20, 40, 80)], rel=1e-3)
+    assert check["observed_order_roll"] == pytest.approx(2.0, rel=1e-6)
+    assert check["extrapolated_roll_drift_over_pi"] == pytest.approx(0.3 * 5.5 / 5, rel=1e-3)
+    assert check["max_difference_roll_over_pi"] == pytest.approx((2 / 20**2 - 2 / 40**2) * 5.5 / 5, rel=1e-3)
+    two = step_check(runs[:2], [20, 40], PERIOD)
+    assert np.isnan(two["observed_order_roll"]) and np.isnan(two["finest_roll_drift_over_pi"])
+
+
+def test_a_run_steady_over_the_study_window_and_leaving_after_it():
+    """h̄ steady at 0.4 to beat 40, then rising by 0.01 a beat: flat and "stable near wall"
+    over beats 10–40, drifting after, visibly leaving once 0.05 up, at beat 45."""
+    beats = np.linspace(0.0, 60.0, 60 * 16 + 1)
+    h = 0.4 + 0.01 * np.maximum(beats - 40.0, 0.0) + 0.02 * np.sin(2 * np.pi * beats)
+    drifts = window_drifts(table(beats * PERIOD, h, np.full_like(beats, 0.5 * np.pi)), PERIOD)
+    assert abs(drifts["window_h_drift"]) < 1e-5 and drifts["window_h_range"] < 2e-3
+    assert abs(drifts["window_theta_drift_over_pi"]) < 1e-12 and drifts["outcome_at_window_end"] == "stable near wall"
+    assert drifts["rest_h_drift"] == pytest.approx(0.01, rel=0.01)
+    assert drifts["leaving_beat"] == pytest.approx(45.0, abs=0.1)
+    short = window_drifts(table(beats[:481] * PERIOD, h[:481], np.full_like(beats[:481], 0.5 * np.pi)), PERIOD)
+    assert np.isnan(short["window_h_drift"]) and np.isnan(short["rest_h_drift"]) and np.isnan(short["leaving_beat"])
+    assert short["outcome_at_window_end"] == ""
 
 
 @pytest.mark.parametrize("h, turn, status, outcome", [
@@ -149,6 +183,10 @@ def test_step_check_needs_the_same_run_at_more_steps():
             step_check_runs(runs, production=production, refined=refined)
     with pytest.raises(ValueError, match=r"lacks: \['missing'\]"):
         step_check_runs(runs, production="coarse", refined="missing")
+    runs["finest"] = spec(beats=5, steps_per_beat=80)
+    assert step_check_runs(runs, production="coarse", refined="fine", finest="finest")[2] == runs["finest"]
+    with pytest.raises(ValueError, match="'finest' and 'fine' must differ"):
+        step_check_runs(runs, production="coarse", refined="finest", finest="fine")
 
 
 def test_a_run_that_is_the_first_part_of_a_longer_one_is_cut_from_the_shortest_one_long_enough():

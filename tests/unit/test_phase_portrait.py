@@ -5,7 +5,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from leishsim.analysis.phase_portrait import PlanarField, fixed_points, plane_summary, sample_trajectories, trajectory
+from leishsim.analysis.phase_portrait import (PlanarField, fixed_points, h_nullcline, plane_summary,
+                                             sample_trajectories, trajectory)
 
 
 def linear_field(jacobian, centre, h=np.linspace(0.2, 3.0, 15), theta=np.linspace(0, np.pi, 13), masked_below=None):
@@ -76,3 +77,22 @@ def test_a_ragged_table_is_refused():
     frame = linear_field([[1.0, 0.0], [0.0, 1.0]], (1.0, 1.0)).iloc[:-1]
     with pytest.raises(ValueError, match="not a full grid"):
         PlanarField.from_frame(frame)
+
+
+def test_the_nullclines_near_the_parallel_and_the_wall():
+    """A stable node at (h, θ) = (0.62, 0.51π), off the grid's nodes: the θ-nullcline is
+    θ = 0.51π, on which ḣ = 0.62 − h runs from 0.42 (h = 0.2) to −0.18 (h = 0.8) within
+    h ≤ 0.8; the h-nullcline h = 0.62 + 0.3 (θ − 0.51π) crosses the three columns within
+    0.1π of the parallel there."""
+    centre = (0.62, 0.51 * np.pi)
+    frame = linear_field([[-1.0, 0.3], [0.0, -2.0]], centre, h=np.linspace(0.2, 3.0, 15))
+    field = PlanarField.from_frame(frame)
+    crossings = h_nullcline(field)
+    assert np.allclose(crossings["h"], centre[0] + 0.3 * (crossings["theta"] - centre[1]), atol=1e-12)
+    inside = int(np.sum(centre[0] + 0.3 * (field.theta - centre[1]) >= field.h[0]))  # one column's is below the grid
+    assert crossings["dF_dh"].tolist() == pytest.approx([-1.0] * inside)
+    paths = sample_trajectories(field, [[0.5, 2.0]], duration=1.0, step=0.05)
+    summary = plane_summary(frame, paths, fixed_points(field))
+    assert summary["parallel_theta_nullcline_hdot_min"] == pytest.approx(-0.18)
+    assert summary["parallel_theta_nullcline_hdot_max"] == pytest.approx(0.42)
+    assert summary["parallel_h_nullcline_points"] == 3 and summary["parallel_fixed_points"] == 1

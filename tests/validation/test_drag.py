@@ -146,13 +146,23 @@ def test_comparison_counts_differences_and_omissions():
     table.loc[(table["part"] == "angle") & (table["h"] == 1.2) & (table["theta_over_pi"] == 0.2),
               "drag_difference"] = np.nan
     table.loc[len(table)] = ("angle", 2.0, 0.5, 1.1, 1.0)  # a grid point the original lacks
+    # within the interval the printed 8.7 stands for
+    table.loc[(table["part"] == "angle") & (table["h"] == 0.8) & (table["theta_over_pi"] == 0.3),
+              "drag_difference"] = 8.74
     table.loc[(table["part"] == "body length") & (table["body_length"] == 0.11), "drag_difference"] *= 0.9 / 1.05
     table = pd.concat([table.assign(elements="curved"), table.assign(elements="flat", drag_difference=np.nan)])
     assert published_comparison(table).set_index("elements").loc["flat", "cells"].tolist() == [0, 0]
     comparison = published_comparison(table[table["elements"] == "curved"]).set_index("part")
     assert comparison.loc["angle", "cells"] == 11
     assert comparison.loc["angle", "omitted_by_both"] == 4 and comparison.loc["angle", "omitted_by_one"] == 1
-    assert comparison.loc["angle", ["min_difference_percent", "max_difference_percent"]].tolist() == pytest.approx([5, 5])
+    assert comparison.loc["angle", "min_difference_percent"] == pytest.approx(100 * 0.04 / 8.7)
+    assert comparison.loc["angle", "max_difference_percent"] == pytest.approx(5)
+    # 5 % of 13.5 is 0.675, of which 0.625 lies beyond the printed value's half interval
+    assert comparison.loc["angle", "within_rounding"] == 1
+    assert comparison.loc["angle", "max_beyond_rounding_percent"] == pytest.approx(100 * 0.625 / 13.5)
     assert comparison.loc["body length", "cells"] == 16 and comparison.loc["body length", "omitted_by_one"] == 0
     assert comparison.loc["body length", "min_difference_percent"] == pytest.approx(-10)
     assert comparison.loc["body length", "max_abs_difference_percent"] == pytest.approx(10)
+    # every cell beyond: 10 % of the smallest, 0.6, is 0.06
+    assert comparison.loc["body length", "within_rounding"] == 0
+    assert comparison.loc["body length", "max_beyond_rounding_percent"] == pytest.approx(100 * (0.1 * 2.8 - 0.05) / 2.8)

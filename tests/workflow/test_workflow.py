@@ -40,7 +40,7 @@ PRODUCTS = ["results/figures/virtual_promastigote.png", "results/figures/configu
             *(f"results/figures/sweep_{sweep}.pdf"
               for sweep in ("body_length_repulsive", "body_length_passive", "aspect_ratio", "wall_force")),
             "results/tables/population_behaviour.csv", "results/tables/population_summary.csv",
-            "results/figures/population_behaviour.pdf"]
+            "results/figures/population_behaviour.pdf", "results/tables/findings.csv", "results/tables/findings.tex"]
 
 
 def test_quick_config_builds_every_product(quick_run):
@@ -58,6 +58,7 @@ def test_paper_reads_its_numbers_from_the_results(quick_run):
     values = (quick_run / "results/paper/values.tex").read_text()
     assert r"\lsv@def{long_time/collision/outcome}{contact}" in values
     assert r"\lsv@def{config/swimmer/flagellum_bands}{11}" in values
+    assert r"\lsv@def{study_window/end}{40}" in values and r"\lsv@def{findings/f1/verdict}{reproduced}" in values
 
 
 @requires_tex
@@ -76,7 +77,7 @@ def test_report_groups_every_figure_and_table_by_section(quick_run):
     assert run.returncode == 0, run.stderr[-4000:]
     html = (quick_run / "results/report.html").read_text()
     for section in ("Methods: videomicroscopy", "Results: swimming without a surface force",
-                    "Appendix C: effects of body morphology"):
+                    "Appendix C: effects of body morphology", "Comparison with the study"):
         assert section in html
     for product in ("phase_plane_pusher.pdf", "drag_difference.csv", "sweep_wall_force.pdf", "long_time.csv"):
         assert product in html

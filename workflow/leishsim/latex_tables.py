@@ -75,3 +75,25 @@ def beat_parameters_tabular(summary):
     for label, value, _ in LITERATURE_WIDTHS:
         body.append(f"{label} & {value:g} \\si{{\\um}} (Wheeler et al.\\ 2011)\\\\")
     return _tabular("ll", [r"Feature & Mean ($\pm$ S.D.)\\"], body)
+
+
+#: Characters of the tables' plain text and their LaTeX (the barred letters first: a combining macron)
+_LATEX_TEXT = (("ψ̄", r"$\bar\psi$"), ("θ̄", r"$\bar\theta$"), ("h̄", r"$\bar h$"), ("ψ", r"$\psi$"),
+               ("θ", r"$\theta$"), ("π", r"$\pi$"), ("→", r"$\to$"), ("±", r"$\pm$"), ("%", r"\%"), ("_", r"\_"),
+               ("&", r"\&"))
+
+
+def latex_text(text):
+    """Plain table text (names with underscores, Greek letters, h̄) as LaTeX."""
+    for plain, latex in _LATEX_TEXT:
+        text = text.replace(plain, latex)
+    return text
+
+
+def findings_tabular(table):
+    """The findings against the study (:func:`leishsim.analysis.findings.findings_table`):
+    finding, the study's claim, our result, the checks run, the verdict; text columns wrapped."""
+    header = [r"& the study's claim & our result & checks & verdict \\"]
+    body = [" & ".join([row["finding"], *(latex_text(str(row[key])) for key in ("claim", "result", "checks")),
+                        rf"\textbf{{{latex_text(row['verdict'])}}}"]) + r" \\" for row in table.to_dict("records")]
+    return _tabular(r"l p{0.19\textwidth} p{0.35\textwidth} p{0.19\textwidth} p{0.1\textwidth}", header, body)

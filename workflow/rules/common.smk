@@ -42,6 +42,7 @@ RESULTS_NO_FORCE = "4. Results: swimming without a surface force (§3.4, Figs. 6
 RESULTS_FORCE = "5. Results: repulsive surface forces (§3.5, Fig. 8, Movies 2-5)"
 APPENDIX_MORPHOLOGY = "6. Appendix C: effects of body morphology (Fig. C.1)"
 RESULTS_POPULATION = "7. Beyond the study: each tracked cell simulated as itself"
+COMPARISON = "8. Comparison with the study: the findings F1-F6"
 
 # The video products (video.smk): the synthetic population's cells per imaging condition,
 # and the users' own videos from the config.

@@ -9,6 +9,31 @@ if not HAVE_TEX:
     print("leishsim: no latexmk/pdflatex, so `all` skips results/paper/ms.pdf "
           "(README.md: building the paper)", file=sys.stderr)
 
+# The study's findings F1-F6 against ours, one verdict each, from the tables below
+rule findings_table:
+    input:
+        phase_planes=rules.phase_plane_summary.output[0],
+        long_time=rules.long_time_summary.output.csv,
+        step_check=rules.long_time_summary.output.step_check,
+        drag=rules.drag_difference_table.output.csv,
+        drag_comparison=rules.drag_difference_table.output.comparison,
+        sweep_ends=rules.long_time_summary.output.sweep_ends,
+        sources=script_sources("findings_table.py"),
+    output:
+        csv=report(
+            "results/tables/findings.csv",
+            caption="../report/findings.rst",
+            category=COMPARISON,
+        ),
+        tex="results/tables/findings.tex",
+    log:
+        "results/logs/findings_table.log",
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/findings_table.py"
+
+
 # The tables whose cells the manuscript reads, with the columns that name their rows (the
 # solver's table lists the flagellum at each mesh of validation.tube_resolutions).
 PAPER_TABLES = {
@@ -24,6 +49,7 @@ PAPER_TABLES = {
     "near_contact": (rules.near_contact_table.output[0], ["mode", "theta_over_pi", "roll_over_pi", "gap", "rate"]),
     "roll_rates": (rules.beat_plane_roll_rates.output[0], ["run", "theta_over_pi", "h"]),
     "population": (rules.population_behaviour_table.output.summary, ["quantity"]),
+    "findings": (rules.findings_table.output.csv, ["finding"]),
 }
 PAPER_FIGURES = [
     rules.video_frames_figure.output[0],
@@ -70,6 +96,7 @@ rule manuscript:
             rules.beat_parameters_table.output.tex,
             rules.drag_difference_table.output.tex,
             rules.long_time_summary.output.tex,
+            rules.findings_table.output.tex,
         ],
         sources=script_sources("manuscript.py"),
     output:

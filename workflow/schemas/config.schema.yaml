@@ -288,7 +288,8 @@ properties:
         description: >
           The step-convergence controls (results/tables/long_time_step_check.csv, one row each):
           a run at the production step and the same run with more steps per beat, compared by
-          their running one-period means.
+          their running one-period means; with a third run at a smaller step still (finest), the
+          three give the observed order of the end roll and its extrapolated drift.
         type: array
         minItems: 1
         items:
@@ -298,6 +299,7 @@ properties:
           properties:
             production: {type: string, description: The run at the production step.}
             refined: {type: string, description: The same run with a larger steps_per_beat.}
+            finest: {type: string, description: "Optional: the same run with a larger steps_per_beat still."}
       alignment_rates:
         description: >
           Grid of frozen configurations (θ/π × h) at which the beat-averaged rates ḣ, θ̇ and ψ̇ of

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from leishsim.analysis.long_time import run_summary, running_mean_difference, sweep_ends
+from leishsim.analysis.long_time import run_summary, step_check, sweep_ends
 from leishsim.analysis.run_spec import RunSpec
 from leishsim.analysis.runs import swimmer_of
 from leishsim.io import read_table
@@ -29,8 +29,10 @@ with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
                                                                 float_format="%.6g")
     checks = []
     for names in snakemake.params.step_checks:
-        (production, cell), (refined, _) = trajectories[names["production"]], trajectories[names["refined"]]
-        checks.append({**names, **running_mean_difference(production, refined, cell.period)})
+        runs = [name for name in ("production", "refined", "finest") if name in names]
+        steps = [table.set_index("run").loc[names[run], "steps_per_beat"] for run in runs]
+        cell = trajectories[names["production"]][1]
+        checks.append({**names, **step_check([trajectories[names[run]][0] for run in runs], steps, cell.period)})
     checks = pd.DataFrame(checks)
     print(checks.to_string())
     checks.to_csv(snakemake.output.step_check, index=False, float_format="%.6g")

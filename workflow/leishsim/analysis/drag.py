@@ -163,9 +163,12 @@ PUBLISHED_TABLE_1 = {
     1.0: (None, 5.1, 5.1, 5.7, 0.9, 1.5, 3.0, 5.1),
     1.2: (3.5, 3.9, 3.9, 4.1, 0.6, 1.1, 2.3, 3.9),
 }
+#: The original prints one decimal, so a published value v stands for [v − 0.05, v + 0.05].
+PUBLISHED_HALF_INTERVAL = 0.05
 _KEYS = ["part", "h", "theta_over_pi", "body_length"]
 COMPARISON_COLUMNS = ("elements", "part", "cells", "min_difference_percent", "max_difference_percent",
-                      "max_abs_difference_percent", "omitted_by_both", "omitted_by_one")
+                      "max_abs_difference_percent", "within_rounding", "max_beyond_rounding_percent",
+                      "omitted_by_both", "omitted_by_one")
 
 
 def published_table():
@@ -182,11 +185,17 @@ def published_table():
 def with_published(table, how="left"):
     """``table`` (:data:`TABLE_COLUMNS`) joined with :func:`published_table` (``how``:
     "left" keeps every row, "inner" only the grid points the original has), adding
-    ``difference_from_published_percent`` = 100 (ours / published − 1). The grid
-    values are rounded to 6 decimals, as they come from the config and from literals."""
+    ``difference_from_published_percent`` = 100 (ours / published − 1) and
+    ``beyond_rounding_percent`` = 100 max(0, |ours − published| − 0.05) / published, how far
+    ours lies outside the interval the printed value stands for
+    (:data:`PUBLISHED_HALF_INTERVAL`; 0 inside it). The grid values are rounded to 6
+    decimals, as they come from the config and from literals."""
     rounded = {key: table[key].round(6) for key in _KEYS[1:]}
     out = table.assign(**rounded).merge(published_table(), on=_KEYS, how=how)
-    out["difference_from_published_percent"] = 100.0 * (out["drag_difference"] / out["published"] - 1.0)
+    difference = out["drag_difference"] - out["published"]
+    out["difference_from_published_percent"] = 100.0 * difference / out["published"]
+    out["beyond_rounding_percent"] = 100.0 * (difference.abs() - PUBLISHED_HALF_INTERVAL).clip(lower=0.0) / out[
+        "published"]
     return out
 
 
@@ -194,14 +203,19 @@ def published_comparison(table):
     """Our Table 1 against the original's, one row per element geometry and part, over the
     grid points both have (:data:`COMPARISON_COLUMNS`): ``cells`` with two values, the range
     ``min/max_difference_percent`` of their difference and its largest magnitude
-    ``max_abs_difference_percent``; ``omitted_by_both`` and ``omitted_by_one``, the cells
-    where both or only one of the two find that the straight cell meets the wall."""
+    ``max_abs_difference_percent``; ``within_rounding``, the cells whose value lies within
+    the interval the printed one stands for, and ``max_beyond_rounding_percent``, the
+    farthest of the others beyond it (per cent of the published value, 0 if none);
+    ``omitted_by_both`` and ``omitted_by_one``, the cells where both or only one of the two
+    find that the straight cell meets the wall."""
     rows = []
     for (elements, part), group in with_published(table, how="inner").groupby(["elements", "part"], sort=False):
         ours, theirs = group["drag_difference"].isna(), group["published"].isna()
         difference = group["difference_from_published_percent"].dropna()
+        beyond = group["beyond_rounding_percent"].dropna()
         rows.append({"elements": elements, "part": part, "cells": len(difference),
                      "min_difference_percent": difference.min(), "max_difference_percent": difference.max(),
-                     "max_abs_difference_percent": difference.abs().max(),
+                     "max_abs_difference_percent": difference.abs().max(), "within_rounding": int((beyond == 0).sum()),
+                     "max_beyond_rounding_percent": beyond.max() if len(beyond) else np.nan,
                      "omitted_by_both": int((ours & theirs).sum()), "omitted_by_one": int((ours ^ theirs).sum())})
     return pd.DataFrame(rows, columns=list(COMPARISON_COLUMNS))

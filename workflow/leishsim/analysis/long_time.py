@@ -22,11 +22,21 @@ r and ω over the last ``SETTLE_BEATS`` beats:
 
 ``STABLE_RATE`` = 0.002 (0.2 µm/s) is 1.3 % of the free swimming speed;
 ``STABLE_TURN_RATE`` = 0.005 rad per time unit (3° per second) turns θ by 0.01π in ten beats.
+
+The study's window (:func:`window_drifts`): the only duration the study gives for a
+long-time run is about 1.4 s (its Fig. 8, ``STUDY_RUN_TIME``), 39 beats at 28 Hz. Over beats
+``STUDY_WINDOW`` = 10–40 of a run (the first approach left out) and over the rest, the
+drift of h̄ and θ̄ is the slope of a straight line fitted to the running means, per beat;
+with the range of h̄ over the window and the outcome the run would have had had it
+stopped at beat 40 (:func:`classify` of its first 40 beats), they say whether a run
+of the study's length would have looked settled. A run leaves visibly
+(``leaving_beat``) when h̄ first stands ``DEFLECTION_RISE`` above its lowest value so far.
 """
 
 import numpy as np
 import pandas as pd
 
+from leishsim.analysis.near_contact import richardson
 from leishsim.dynamics.integrate import trajectory_state
 from leishsim.dynamics.velocity import lab_mesh
 from leishsim.swimmer.frames import axis_angle, roll_angle
@@ -37,6 +47,8 @@ STABLE_RATE = 0.002
 STABLE_TURN_RATE = 0.005
 NEAR_WALL = 1.0
 OUTCOMES = ("contact", "deflected", "stable near wall", "undetermined")
+STUDY_RUN_TIME = 14.0  # time units (0.1 s): the study's 1.4 s
+STUDY_WINDOW = (10.0, 40.0)
 
 
 def _orientations(trajectory):
@@ -93,6 +105,50 @@ def classify(trajectory, period):
     return "undetermined"
 
 
+def study_window(frequency):
+    """The study's window as the note quotes it: {"start", "end"} (beats of
+    :data:`STUDY_WINDOW`) and "beats", the study's run in beats at ``frequency`` (per time unit)."""
+    return {"start": STUDY_WINDOW[0], "end": STUDY_WINDOW[1], "beats": STUDY_RUN_TIME * frequency}
+
+
+def window_drifts(trajectory, period):
+    """The run over the study's window and after it (module docstring), as a dict.
+
+    Keys (slopes per beat, angles over π; NaN where the running means do not cover the
+    window, or extend less than a beat past it for the ``rest_…`` ones):
+    ``window_h_drift``, ``window_theta_drift_over_pi``, ``window_h_range`` (beats
+    10–40), ``rest_h_drift``, ``rest_theta_drift_over_pi`` (beat 40 to the end),
+    ``outcome_at_window_end`` (:func:`classify` of the rows up to beat 40; "" for a run
+    that ends sooner) and ``leaving_beat`` (NaN if h̄ never rises that far).
+    """
+    path = configuration_path(trajectory)
+    averaged = running_period_mean(path, period)
+    result = dict.fromkeys(["window_h_drift", "window_theta_drift_over_pi", "window_h_range", "rest_h_drift",
+                            "rest_theta_drift_over_pi", "leaving_beat"], np.nan)
+    result["outcome_at_window_end"] = ""
+    if len(averaged) < 2:
+        return result
+    beats = (averaged["t"].to_numpy() - path["t"].iloc[0]) / period
+    h, theta = averaged["h"].to_numpy(), averaged["theta"].to_numpy() / np.pi
+    start, end = STUDY_WINDOW
+    rising = np.flatnonzero(h - np.minimum.accumulate(h) > DEFLECTION_RISE)
+    if len(rising):
+        result["leaving_beat"] = float(beats[rising[0]])
+    if beats[0] <= start and beats[-1] >= end:
+        window = (beats >= start) & (beats <= end)
+        result.update(window_h_drift=float(np.polyfit(beats[window], h[window], 1)[0]),
+                      window_theta_drift_over_pi=float(np.polyfit(beats[window], theta[window], 1)[0]),
+                      window_h_range=float(np.ptp(h[window])))
+        # the rows up to beat 40 end in a running state: no contact within them
+        result["outcome_at_window_end"] = classify(
+            trajectory[(trajectory["t"] - path["t"].iloc[0]) <= end * period * (1 + 1e-9)], period)
+    if beats[-1] >= end + 1.0:
+        rest = beats >= end
+        result.update(rest_h_drift=float(np.polyfit(beats[rest], h[rest], 1)[0]),
+                      rest_theta_drift_over_pi=float(np.polyfit(beats[rest], theta[rest], 1)[0]))
+    return result
+
+
 def contact_point(swimmer, row):
     """Where the swimmer is closest to the wall at trajectory row ``row``.
 
@@ -121,7 +177,8 @@ def run_summary(cell, trajectory):
     Times count from the run's start. End state: h̄, θ̄/π and ψ̄/π over the last period
     where the run is longer than one, else the last row's; the initial θ and ψ are the
     first row's; the lowest h̄ and its time show whether a run lingers near the wall
-    before it leaves.
+    before it leaves; the drifts over the study's window and after it are
+    :func:`window_drifts`'s.
     """
     path = configuration_path(trajectory)
     start = path.iloc[0]
@@ -137,7 +194,8 @@ def run_summary(cell, trajectory):
     point = {"part": "", "gap": np.nan, "arclength": np.nan, "distance_from_tip": np.nan}
     if summary["outcome"] == "contact":
         point = contact_point(cell, trajectory.iloc[-1])
-    return {**summary, **{f"contact_{key}": value for key, value in point.items()}}
+    return {**summary, **window_drifts(trajectory, cell.period),
+            **{f"contact_{key}": value for key, value in point.items()}}
 
 
 def lab_parts(cell, row):
@@ -170,6 +228,39 @@ def running_mean_difference(trajectory, reference, period):
         difference = np.abs(np.interp(common, ours["t"], ours[column]) - np.interp(common, t, theirs[column])) / scale
         result[f"max_difference_{key}"] = float(difference.max())
         result[f"final_difference_{key}"] = float(difference[-1])
+    return result
+
+
+def step_check(trajectories, steps_per_beat, period):
+    """The step-convergence control of one run at two or three steps, as a dict.
+
+    ``trajectories``: the run at the production step, a smaller one and optionally a
+    smaller one still, with ``steps_per_beat`` (increasing) of each. The first two are
+    compared by :func:`running_mean_difference`. With a third, the roll drift
+    Δψ̄ = ψ̄(t_e) − ψ(0) at each step, t_e the latest time all three running means reach,
+    gives the observed order p and the extrapolated drift (Richardson, as the near-contact
+    study extrapolates over meshes: :func:`leishsim.analysis.near_contact.richardson`;
+    NaN where the three show no asymptotic order): keys ``{production, refined,
+    finest}_roll_drift_over_pi``, ``drift_beats`` (t_e in beats), ``observed_order_roll``
+    and ``extrapolated_roll_drift_over_pi``, NaN for a check of two runs.
+    """
+    result = running_mean_difference(trajectories[0], trajectories[1], period)
+    keys = [f"{run}_roll_drift_over_pi" for run in ("production", "refined", "finest")]
+    result.update(dict.fromkeys([*keys, "drift_beats", "observed_order_roll", "extrapolated_roll_drift_over_pi"],
+                                np.nan))
+    if len(trajectories) == 2:
+        return result
+    paths = [configuration_path(trajectory) for trajectory in trajectories]
+    means = [running_period_mean(path, period) for path in paths]
+    if min(len(mean) for mean in means) < 2:
+        raise ValueError("the step check's runs need more than one period each to compare their roll drift")
+    end = min(mean["t"].iloc[-1] for mean in means)
+    drifts = [float(np.interp(end, mean["t"], mean["roll"]) - path["roll"].iloc[0]) / np.pi
+              for mean, path in zip(means, paths)]
+    order, extrapolated = richardson(drifts, [float(steps) for steps in steps_per_beat])
+    result.update(zip(keys, drifts))
+    result.update(drift_beats=float((end - paths[0]["t"].iloc[0]) / period), observed_order_roll=order,
+                  extrapolated_roll_drift_over_pi=extrapolated)
     return result
 
 

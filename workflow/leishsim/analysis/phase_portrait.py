@@ -193,16 +193,49 @@ def theta_nullcline(field):
     return pd.DataFrame(rows, columns=["h", "theta", "dG_dtheta", "hdot"])
 
 
+def h_nullcline(field):
+    """Crossings of ḣ = 0 along each grid column (h varies, θ fixed): DataFrame with columns
+    h, theta, dF_dh (the slope of ḣ across it: negative where nearby heights move towards
+    it) and thetadot (θ̇ there)."""
+    rows = []
+    for j, theta in enumerate(field.theta):
+        f, g = field.hdot[:, j], field.thetadot[:, j]
+        for i in range(len(field.h) - 1):
+            if not np.all(np.isfinite(f[i:i + 2])):
+                continue
+            if f[i] == 0.0 or f[i] * f[i + 1] < 0:
+                weight = f[i] / (f[i] - f[i + 1])
+                step = field.h[i + 1] - field.h[i]
+                rows.append({"h": field.h[i] + weight * step, "theta": theta, "dF_dh": (f[i + 1] - f[i]) / step,
+                             "thetadot": (1 - weight) * g[i] + weight * g[i + 1]})
+    return pd.DataFrame(rows, columns=["h", "theta", "dF_dh", "thetadot"])
+
+
+#: The window near the parallel and the wall where :func:`plane_summary` reads the
+#: nullclines: θ/π within 0.5 ± ``PARALLEL_HALF_WIDTH``, h ≤ ``NEAR_WALL_H``.
+PARALLEL_HALF_WIDTH, NEAR_WALL_H = 0.1, 0.8
+
+
+def _near_parallel_wall(table):
+    return table[(np.abs(table["theta"] / np.pi - 0.5) <= PARALLEL_HALF_WIDTH + 1e-9) & (table["h"] <= NEAR_WALL_H)]
+
+
 def plane_summary(frame, trajectories, points):
     """Key numbers of one phase plane: grid, averaging errors, fixed points, where trajectories go.
 
     ``frame``: the merged field table; ``trajectories``: :func:`sample_trajectories`;
     ``points``: :func:`fixed_points`. "uncertain_sign_fraction" is the share of solved
-    points where |θ̇| does not exceed its averaging-error estimate.
+    points where |θ̇| does not exceed its averaging-error estimate. The ``parallel_…`` keys
+    read the nullclines near the parallel and the wall (:data:`PARALLEL_HALF_WIDTH`,
+    :data:`NEAR_WALL_H`): the lowest and highest ḣ on the θ-nullcline there, the points of
+    the h-nullcline (ḣ = 0 along the grid's columns) and the fixed points, where the two
+    cross.
     """
     # θ̇ vanishes by symmetry at θ = 0 and π, which says nothing of the averaging error
     solved = frame[~frame["masked"] & (np.sin(frame["theta"]) > 1e-9)]
-    nullcline = theta_nullcline(PlanarField.from_frame(frame))
+    field = PlanarField.from_frame(frame)
+    nullcline = theta_nullcline(field)
+    parallel = _near_parallel_wall(nullcline)
     lowest = nullcline.loc[nullcline["h"].idxmin()] if len(nullcline) else None
     ends = trajectories.groupby("trajectory").tail(1)
     contact = ends[ends["end"] == "contact"]
@@ -226,6 +259,10 @@ def plane_summary(frame, trajectories, points):
         "theta_nullcline_hdot_min": float(nullcline["hdot"].min()) if len(nullcline) else np.nan,
         "theta_nullcline_lowest_h": float(lowest["h"]) if lowest is not None else np.nan,
         "theta_nullcline_lowest_theta_over_pi": float(lowest["theta"] / np.pi) if lowest is not None else np.nan,
+        "parallel_theta_nullcline_hdot_min": float(parallel["hdot"].min()) if len(parallel) else np.nan,
+        "parallel_theta_nullcline_hdot_max": float(parallel["hdot"].max()) if len(parallel) else np.nan,
+        "parallel_h_nullcline_points": len(_near_parallel_wall(h_nullcline(field))),
+        "parallel_fixed_points": len(_near_parallel_wall(points)),
         "contact_theta_over_pi_mean": float(contact["theta"].mean() / np.pi) if len(contact) else np.nan,
         "contact_h_mean": float(contact["h"].mean()) if len(contact) else np.nan,
     }

@@ -109,19 +109,22 @@ class RunSpec:
         return f"g = {self.wall_force:g}" if self.wall_force > 0 else "no force"
 
 
-def step_check_runs(runs, *, production, refined):
-    """The specs (production, refined) of a step-convergence check, from {name: RunSpec}: the
-    two must be the same run but for ``steps_per_beat`` and ``beats`` (they are compared over
-    the shorter), the refined one with more steps per beat."""
-    missing = [name for name in (production, refined) if name not in runs]
+def step_check_runs(runs, *, production, refined, finest=None):
+    """The specs of a step-convergence check, from {name: RunSpec}: (production, refined),
+    or (production, refined, finest) with a third run at a step smaller still. Each must be
+    the run before it but for ``steps_per_beat`` and ``beats`` (they are compared over the
+    shortest), with more steps per beat."""
+    names = [name for name in (production, refined, finest) if name is not None]
+    missing = [name for name in names if name not in runs]
     if missing:
         raise ValueError(f"the step check names runs that long_time.runs lacks: {missing}")
-    coarse, fine = runs[production], runs[refined]
-    if coarse.with_values(steps_per_beat=fine.steps_per_beat, beats=fine.beats) != fine or (
-            fine.steps_per_beat <= coarse.steps_per_beat):
-        raise ValueError(f"the step check's runs {production!r} and {refined!r} must differ in steps_per_beat "
-                         f"and beats alone, {refined!r} with more steps per beat")
-    return coarse, fine
+    for coarser, finer in zip(names, names[1:]):
+        coarse, fine = runs[coarser], runs[finer]
+        if coarse.with_values(steps_per_beat=fine.steps_per_beat, beats=fine.beats) != fine or (
+                fine.steps_per_beat <= coarse.steps_per_beat):
+            raise ValueError(f"the step check's runs {coarser!r} and {finer!r} must differ in steps_per_beat "
+                             f"and beats alone, {finer!r} with more steps per beat")
+    return tuple(runs[name] for name in names)
 
 
 #: a run is cut only from a run at most this many times as long, so that building it alone

@@ -54,14 +54,17 @@ RUNNING_MEAN_AXES = {"h": ("h", 1.0, r"$\bar h$ (10 µm)"), "theta": ("theta", n
                      "roll": ("roll", np.pi, r"$\bar\psi/\pi$")}
 
 
-def plot_running_means(members, columns, *, title=""):
+def plot_running_means(members, columns, *, title="", band=None):
     """One panel per column of ``columns`` (keys of :data:`RUNNING_MEAN_AXES`): each member's
     running period mean against the time since its start (s), over its beat-resolved
     signal drawn faint, and the start in red. ``members``: list of (label, path, running
-    mean), both tables of :func:`leishsim.analysis.long_time.configuration_path` columns."""
+    mean), both tables of :func:`leishsim.analysis.long_time.configuration_path` columns;
+    ``band``: optional (start, end, label), a span of time (s) shaded in every panel."""
     figure, axes = plt.subplots(1, len(columns), figsize=(4.8 * len(columns), 3.2), squeeze=False)
     for ax, key in zip(axes[0], columns):
         column, scale, axis_label = RUNNING_MEAN_AXES[key]
+        if band is not None:
+            ax.axvspan(band[0], band[1], color="0.9", lw=0, label=band[2], zorder=0)
         for label, path, averaged in members:
             _draw_running_mean(ax, column, scale, label, path, averaged)
             ax.plot(0.0, path[column].iloc[0] / scale, "o", color="tab:red", ms=4)
