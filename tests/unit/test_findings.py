@@ -47,7 +47,7 @@ def test_the_alignment_verdict_depends_on_the_direction_and_the_body(default_dri
                      run("tip_small", "puller", theta=0.35, roll=0.1, final_roll=0.1 + small_drift, volume=0.01))
     checks = pd.DataFrame([{"production": "tip", "extrapolated_roll_drift_over_pi": 0.07, "drift_beats": 59.0,
                             "observed_order_roll": 1.9}])
-    finding = beat_plane_alignment(runs, checks)
+    finding = beat_plane_alignment(runs, checks, ["tip", "tip_small"])
     assert finding["verdict"] == verdict
     assert f"by {default_drift:.3g} in 150 beats (default body)" in finding["result"]
     assert "order 1.9" in finding["result"]
@@ -97,7 +97,7 @@ def test_the_findings_table_has_six_rows_and_a_tabular():
                          "turn_over_pi": [0.1, 0.1], "rise": [0.1, 0.1]})
     findings = findings_table(phase_planes=planes, long_time=long_time(run("a")),
                               step_check=pd.DataFrame(columns=["production"]), drag=with_published(table),
-                              drag_comparison=published_comparison(table), sweep_ends=ends)
+                              drag_comparison=published_comparison(table), sweep_ends=ends, alignment_runs=[])
     assert findings["finding"].tolist() == [f"F{k}" for k in range(1, 7)]
     assert set(findings["verdict"]) <= set(VERDICTS)
     tabular = findings_tabular(findings)

@@ -26,6 +26,8 @@ rule findings_table:
             category=COMPARISON,
         ),
         tex="results/tables/findings.tex",
+    params:
+        alignment_runs=ALIGNMENT_RATES["runs"],
     log:
         "results/logs/findings_table.log",
     conda:

@@ -13,8 +13,9 @@ own (below), so the verdict follows the numbers wherever they move:
 - F3 (§3.2): the beat plane aligns "normal to the boundary", more so for the large body.
   Reading (a): the beat plane comes to contain the wall normal, the roll ψ falls toward 0;
   reading (b): the beat plane's own normal comes to lie along the wall normal, ψ grows
-  toward π/2. From the roll drift of the tip-first runs with the force (default body and
-  1/100 of its volume): reproduced when ψ falls and falls more for the default body;
+  toward π/2. From the roll drift of the runs whose roll rates the workflow maps (config
+  ``long_time.alignment_rates.runs``: tip first with the force, the default body and 1/100
+  of its volume): reproduced when ψ falls and falls more for the default body;
   depends on the reading when ψ grows (reading (b)'s direction); not reproduced otherwise.
 - F4 (Table 1, §3.3): the drag difference across the cell grows toward the wall and with
   the body. Reproduced when it does at every point of our table where both neighbours have a
@@ -100,29 +101,26 @@ def pusher_near_wall(long_time):
     return {"claim": claim, "result": result, "checks": checks, "verdict": verdict}
 
 
-def _tip_first_with_force(long_time, *, reduced):
-    """The tip-first run rolled by 0.1π with the force, at the production step."""
-    runs = _runs(long_time, mode="puller", force=True, reduced=reduced)
-    runs = runs[(runs["theta_over_pi"] == 0.35) & (runs["roll_over_pi"] == 0.1)]
-    return runs[runs["steps_per_beat"] == runs["steps_per_beat"].min()]
-
-
 def _roll_drift(row):
     return float(row["final_roll_over_pi"] - row["initial_roll_over_pi"])
 
 
-def beat_plane_alignment(long_time, step_check):
-    """F3 from the run table and the step checks (the tip-first runs rolled by 0.1π with the
-    force): reproduced when the roll falls toward 0, reading (a), and faster (per beat) for
-    the default body; depends on the reading when it grows toward π/2, reading (b)."""
+def beat_plane_alignment(long_time, step_check, alignment_runs):
+    """F3 from the run table and the step checks: the roll drift of ``alignment_runs`` (the
+    runs whose beat-averaged roll rates the workflow maps, config
+    ``long_time.alignment_rates.runs``: the default body's and the reduced body's).
+    Reproduced when the roll falls toward 0, reading (a), and faster (per beat) for the
+    default body; depends on the reading when it grows toward π/2, reading (b)."""
     claim = "the beat plane aligns normal to the boundary, more so for the large body (§3.2)"
-    default, small = (_tip_first_with_force(long_time, reduced=reduced) for reduced in (False, True))
+    runs = long_time[long_time["run"].isin(alignment_runs)]
+    volume = runs["body_volume_factor"] if "body_volume_factor" in runs else pd.Series(np.nan, index=runs.index)
+    default, small = runs[volume.fillna(1.0) == 1.0], runs[volume.fillna(1.0) < 1.0]
     checks = "two starts, two start rolls, two bodies, with and without the force; the step halved and quartered"
     if default.empty or small.empty:
-        return {"claim": claim, "result": "no tip-first runs with the force for both bodies", "checks": checks,
+        return {"claim": claim, "result": "the alignment runs lack the default or the reduced body", "checks": checks,
                 "verdict": "undecided"}
-    (large, large_beats), (little, little_beats) = ((_roll_drift(runs.iloc[0]), runs.iloc[0]["beats"])
-                                                    for runs in (default, small))
+    (large, large_beats), (little, little_beats) = ((_roll_drift(rows.iloc[0]), rows.iloc[0]["beats"])
+                                                    for rows in (default, small))
     result = (f"ψ̄/π drifts from {_g(default.iloc[0]['roll_over_pi'])} by {_g(large)} in {_g(large_beats)} beats "
               f"(default body) and by {_g(little)} in {_g(little_beats)} beats (volume/100)")
     checked = step_check[step_check["production"] == default.iloc[0]["run"]]
@@ -194,10 +192,11 @@ def morphology(sweep_ends):
             "verdict": "reproduced" if all(same) else "not reproduced"}
 
 
-def findings_table(*, phase_planes, long_time, step_check, drag, drag_comparison, sweep_ends):
-    """One row per finding F1-F6 (:data:`FINDING_COLUMNS`), from the workflow's tables."""
+def findings_table(*, phase_planes, long_time, step_check, drag, drag_comparison, sweep_ends, alignment_runs):
+    """One row per finding F1-F6 (:data:`FINDING_COLUMNS`), from the workflow's tables and
+    the names of the alignment runs (:func:`beat_plane_alignment`)."""
     rows = [puller_without_force(phase_planes), pusher_near_wall(long_time),
-            beat_plane_alignment(long_time, step_check), drag_difference(drag, drag_comparison),
+            beat_plane_alignment(long_time, step_check, alignment_runs), drag_difference(drag, drag_comparison),
             pullers_with_force(long_time), morphology(sweep_ends)]
     return pd.DataFrame([{"finding": f"F{k}", **row} for k, row in enumerate(rows, start=1)],
                         columns=list(FINDING_COLUMNS))
