@@ -11,9 +11,10 @@ from leishsim.latex_tables import findings_tabular
 
 
 def run(name, mode="pusher", *, beats=150.0, force=1e4, volume=np.nan, outcome="deflected",
-        at_window_end="undetermined", theta=0.5, roll=0.0, final_roll=0.0, steps=20):
+        at_window_end="undetermined", steady=False, theta=0.5, roll=0.0, final_roll=0.0, steps=20):
     return {"run": name, "mode": mode, "beats": beats, "wall_force": force, "body_volume_factor": volume,
             "outcome": outcome, "outcome_at_window_end": at_window_end, "window_h_range": 0.01,
+            "window_steady_height": steady,
             "leaving_beat": 60.0, "theta_over_pi": theta, "roll_over_pi": roll, "initial_roll_over_pi": roll,
             "final_roll_over_pi": final_roll, "steps_per_beat": steps}
 
@@ -23,12 +24,12 @@ def long_time(*rows):
 
 
 def test_the_pusher_verdict_reads_the_whole_run_and_the_study_window():
-    settled = "stable near wall"
-    leaving = long_time(run("a", at_window_end=settled), run("b", force=0.0, at_window_end=settled),
+    leaving = long_time(run("a", at_window_end="stable near wall", steady=True), run("b", force=0.0, steady=True),
                         run("short", beats=20.0), run("small", volume=0.01))
     assert pusher_near_wall(leaving)["verdict"] == "reproduced only over the study's window"
-    assert "body volume/100: small deflected" in pusher_near_wall(leaving)["result"]
-    leaving.loc[1, "outcome_at_window_end"] = "undetermined"
+    result = pusher_near_wall(leaving)["result"]
+    assert "steady in 2 of 2, and 1 would count as stable" in result and "body volume/100: small deflected" in result
+    leaving.loc[1, "window_steady_height"] = False
     assert pusher_near_wall(leaving)["verdict"] == "not reproduced"
     leaving.loc[:1, "outcome"] = "stable near wall"
     assert pusher_near_wall(leaving)["verdict"] == "reproduced"

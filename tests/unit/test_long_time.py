@@ -98,13 +98,15 @@ def test_a_run_steady_over_the_study_window_and_leaving_after_it():
     beats = np.linspace(0.0, 60.0, 60 * 16 + 1)
     h = 0.4 + 0.01 * np.maximum(beats - 40.0, 0.0) + 0.02 * np.sin(2 * np.pi * beats)
     drifts = window_drifts(table(beats * PERIOD, h, np.full_like(beats, 0.5 * np.pi)), PERIOD)
-    assert abs(drifts["window_h_drift"]) < 1e-5 and drifts["window_h_range"] < 2e-3
+    assert abs(drifts["window_h_drift"]) < 1e-5 and drifts["window_h_range"] < 2e-3 and drifts["window_steady_height"]
     assert abs(drifts["window_theta_drift_over_pi"]) < 1e-12 and drifts["outcome_at_window_end"] == "stable near wall"
     assert drifts["rest_h_drift"] == pytest.approx(0.01, rel=0.01)
     assert drifts["leaving_beat"] == pytest.approx(45.0, abs=0.1)
     short = window_drifts(table(beats[:481] * PERIOD, h[:481], np.full_like(beats[:481], 0.5 * np.pi)), PERIOD)
     assert np.isnan(short["window_h_drift"]) and np.isnan(short["rest_h_drift"]) and np.isnan(short["leaving_beat"])
-    assert short["outcome_at_window_end"] == ""
+    assert short["outcome_at_window_end"] == "" and not short["window_steady_height"]
+    rising = window_drifts(table(beats * PERIOD, 0.4 + 0.001 * beats, np.full_like(beats, 0.5 * np.pi)), PERIOD)
+    assert rising["window_h_drift"] == pytest.approx(0.001) and not rising["window_steady_height"]  # 0.0028 > 0.002
 
 
 @pytest.mark.parametrize("h, turn, status, outcome", [

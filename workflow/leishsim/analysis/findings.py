@@ -8,8 +8,9 @@ own (below), so the verdict follows the numbers wherever they move:
 - F2 (Fig. 7, §3.4-3.5): the pusher swims stably at a constant separation. Over the pusher
   runs of the default body that outlast the study's window
   (:data:`leishsim.analysis.long_time.STUDY_WINDOW`): reproduced when every one ends
-  "stable near wall"; reproduced only over the study's window when every one would have
-  been classified so at beat 40 but not all stay; not reproduced otherwise.
+  "stable near wall"; reproduced only over the study's window when h̄ of every one is
+  steady over the window (``window_steady_height``: the claim is a constant separation)
+  but not all end settled; not reproduced otherwise.
 - F3 (§3.2): the beat plane aligns "normal to the boundary", more so for the large body.
   Reading (a): the beat plane comes to contain the wall normal, the roll ψ falls toward 0;
   reading (b): the beat plane's own normal comes to lie along the wall normal, ψ grows
@@ -79,13 +80,15 @@ def pusher_near_wall(long_time):
     if runs.empty:
         return {"claim": claim, "result": "no pusher run outlasts the study's window", "checks": checks,
                 "verdict": "undecided"}
-    settled_at_window_end = (runs["outcome_at_window_end"] == "stable near wall")
+    steady = runs["window_steady_height"].astype(bool)
+    settled_at_window_end = runs["outcome_at_window_end"] == "stable near wall"
     settled = runs["outcome"] == "stable near wall"
     reduced = _runs(long_time, mode="pusher", reduced=True)
     result = (f"{len(runs)} runs of {_g(runs['beats'].min())}-{_g(runs['beats'].max())} beats; over beats "
               f"{_g(STUDY_WINDOW[0])}-{_g(STUDY_WINDOW[1])} h̄ spans {_g(runs['window_h_range'].min())}-"
-              f"{_g(runs['window_h_range'].max())} and {int(settled_at_window_end.sum())} of {len(runs)} "
-              f"would count as stable at beat {_g(STUDY_WINDOW[1])}; at the end "
+              f"{_g(runs['window_h_range'].max())}, steady in {int(steady.sum())} of {len(runs)}, and "
+              f"{int(settled_at_window_end.sum())} would count as stable (θ̄ settled too) at beat "
+              f"{_g(STUDY_WINDOW[1])}; at the end "
               + ", ".join(f"{count} {outcome}" for outcome, count in runs["outcome"].value_counts().items()))
     leaving = runs["leaving_beat"].dropna()
     if len(leaving):
@@ -94,7 +97,7 @@ def pusher_near_wall(long_time):
         result += "; body volume/100: " + ", ".join(f"{row.run} {row.outcome}" for row in reduced.itertuples())
     if settled.all():
         verdict = "reproduced"
-    elif settled_at_window_end.all():
+    elif steady.all():
         verdict = "reproduced only over the study's window"
     else:
         verdict = "not reproduced"

@@ -27,9 +27,11 @@ The study's window (:func:`window_drifts`): the only duration the study gives fo
 long-time run is about 1.4 s (its Fig. 8, ``STUDY_RUN_TIME``), 39 beats at 28 Hz. Over beats
 ``STUDY_WINDOW`` = 10–40 of a run (the first approach left out) and over the rest, the
 drift of h̄ and θ̄ is the slope of a straight line fitted to the running means, per beat;
-with the range of h̄ over the window and the outcome the run would have had had it
-stopped at beat 40 (:func:`classify` of its first 40 beats), they say whether a run
-of the study's length would have looked settled. A run leaves visibly
+with the range of h̄ over the window, whether h̄ was steady in it (its drift within
+``STABLE_RATE``, the rule :func:`classify` applies to height) and the outcome the run
+would have had had it stopped at beat 40 (:func:`classify` of its first 40 beats, which
+also asks θ̄ to be settled), they say whether a run of the study's length would have
+looked like swimming at a constant separation. A run leaves visibly
 (``leaving_beat``) when h̄ first stands ``DEFLECTION_RISE`` above its lowest value so far.
 """
 
@@ -117,7 +119,8 @@ def window_drifts(trajectory, period):
     Keys (slopes per beat, angles over π; NaN where the running means do not cover the
     window, or extend less than a beat past it for the ``rest_…`` ones):
     ``window_h_drift``, ``window_theta_drift_over_pi``, ``window_h_range`` (beats
-    10–40), ``rest_h_drift``, ``rest_theta_drift_over_pi`` (beat 40 to the end),
+    10–40), ``window_steady_height`` (|window_h_drift| ≤ STABLE_RATE · period; False where
+    the window is not covered), ``rest_h_drift``, ``rest_theta_drift_over_pi`` (beat 40 to the end),
     ``outcome_at_window_end`` (:func:`classify` of the rows up to beat 40; "" for a run
     that ends sooner) and ``leaving_beat`` (NaN if h̄ never rises that far).
     """
@@ -125,7 +128,7 @@ def window_drifts(trajectory, period):
     averaged = running_period_mean(path, period)
     result = dict.fromkeys(["window_h_drift", "window_theta_drift_over_pi", "window_h_range", "rest_h_drift",
                             "rest_theta_drift_over_pi", "leaving_beat"], np.nan)
-    result["outcome_at_window_end"] = ""
+    result.update(outcome_at_window_end="", window_steady_height=False)
     if len(averaged) < 2:
         return result
     beats = (averaged["t"].to_numpy() - path["t"].iloc[0]) / period
@@ -139,6 +142,7 @@ def window_drifts(trajectory, period):
         result.update(window_h_drift=float(np.polyfit(beats[window], h[window], 1)[0]),
                       window_theta_drift_over_pi=float(np.polyfit(beats[window], theta[window], 1)[0]),
                       window_h_range=float(np.ptp(h[window])))
+        result["window_steady_height"] = bool(abs(result["window_h_drift"]) <= STABLE_RATE * period)
         # the rows up to beat 40 end in a running state: no contact within them
         result["outcome_at_window_end"] = classify(
             trajectory[(trajectory["t"] - path["t"].iloc[0]) <= end * period * (1 + 1e-9)], period)
