@@ -5,8 +5,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from leishsim.analysis.near_contact import (ROW_COLUMNS, convergence_summary, mesh_swimmer, near_contact_rows,
-                                            observed_order)
+from leishsim.analysis.convergence import observed_order
+from leishsim.analysis.near_contact import ROW_COLUMNS, convergence_summary, mesh_swimmer, near_contact_rows
 from leishsim.swimmer.morphology import Morphology
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)

@@ -38,7 +38,7 @@ looked like swimming at a constant separation. A run leaves visibly
 import numpy as np
 import pandas as pd
 
-from leishsim.analysis.near_contact import richardson
+from leishsim.analysis.convergence import richardson
 from leishsim.dynamics.integrate import trajectory_state
 from leishsim.dynamics.velocity import lab_mesh
 from leishsim.swimmer.frames import axis_angle, roll_angle
@@ -243,7 +243,7 @@ def step_check(trajectories, steps_per_beat, period):
     compared by :func:`running_mean_difference`. With a third, the roll drift
     Δψ̄ = ψ̄(t_e) − ψ(0) at each step, t_e the latest time all three running means reach,
     gives the observed order p and the extrapolated drift (Richardson, as the near-contact
-    study extrapolates over meshes: :func:`leishsim.analysis.near_contact.richardson`;
+    study extrapolates over meshes: :func:`leishsim.analysis.convergence.richardson`;
     NaN where the three show no asymptotic order): keys ``{production, refined,
     finest}_roll_drift_over_pi``, ``drift_beats`` (t_e in beats), ``observed_order_roll``
     and ``extrapolated_roll_drift_over_pi``, NaN for a check of two runs.

@@ -43,9 +43,9 @@ both parts converge at one order. The production mesh's error is |v₁ − v_∞
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
 
 from leishsim.analysis.beat_plane import RATES, configuration_rates
+from leishsim.analysis.convergence import richardson
 from leishsim.analysis.phase_plane import averaging_error, contact_height, phase_samples, phase_times
 from leishsim.dynamics.velocity import lab_mesh, minimum_gap
 from leishsim.swimmer.beat import Beat
@@ -60,8 +60,6 @@ ROW_COLUMNS = (*CONFIGURATION_COLUMNS, "h", "level", "points_per_band", "bands",
 #: the meshes, the production one first, on which the phases far from the wall are solved:
 #: three, the fewest that show an observed order
 FAR_MESHES = 3
-#: the orders an observed order is searched in
-LOWEST_ORDER, HIGHEST_ORDER = 0.05, 20.0
 SUMMARY_COLUMNS = (*CONFIGURATION_COLUMNS, "h", "near_phases", "rate", "production", "finest", "extrapolated",
                    "observed_order", "far_observed_order", "finest_error", "production_error", "quadrature_effect",
                    "converged")
@@ -119,35 +117,6 @@ def near_contact_rows(morphology, beat, configuration, flagellum_meshes, refined
     return pd.DataFrame(rows, columns=list(ROW_COLUMNS))
 
 
-def observed_order(values, resolutions):
-    """The order p of an error C N^−p through three values on resolutions N (increasing).
-
-    Raises ValueError when the differences do not shrink monotonically (no asymptotic order).
-    """
-    (v1, v2, v3), (n1, n2, n3) = values, np.asarray(resolutions, dtype=float)
-    ratio = (v1 - v2) / (v2 - v3)
-
-    def mismatch(p):
-        return (n1**-p - n2**-p) / (n2**-p - n3**-p) - ratio
-
-    if not mismatch(LOWEST_ORDER) < 0.0 < mismatch(HIGHEST_ORDER):
-        raise ValueError(f"the differences of {v1}, {v2}, {v3} do not shrink like an order in "
-                         f"[{LOWEST_ORDER}, {HIGHEST_ORDER}]: no asymptotic convergence to extrapolate")
-    return float(brentq(mismatch, LOWEST_ORDER, HIGHEST_ORDER))
-
-
-def richardson(values, resolutions):
-    """(observed order, extrapolated value) from the values on three increasing resolutions
-    (module docstring); NaN where the differences show no asymptotic order
-    (:func:`observed_order`)."""
-    try:
-        order = observed_order(values, resolutions)
-    except ValueError:  # not yet asymptotic: no estimate, and not converged
-        return np.nan, np.nan
-    step = (values[2] - values[1]) / ((resolutions[2] / resolutions[1]) ** order - 1.0)
-    return order, values[2] + step
-
-
 def convergence_summary(rows, tolerance):
     """One row per configuration and rate (hdot, thetadot, and rolldot where the roll is not
     0: at ψ = 0 it vanishes by symmetry), :data:`SUMMARY_COLUMNS`.
@@ -160,7 +129,7 @@ def convergence_summary(rows, tolerance):
     docstring); production_error: |production − extrapolated| / |extrapolated|;
     quadrature_effect: |refined quadrature − production| / |production|; converged:
     finest_error and quadrature_effect both within ``tolerance``. Where a part's three values
-    show no order (:func:`observed_order` refuses them) the estimates are NaN and the row is
+    show no order (:func:`leishsim.analysis.convergence.observed_order` refuses them) the estimates are NaN and the row is
     not converged.
     """
     summary = []
