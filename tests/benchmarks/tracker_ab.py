@@ -28,14 +28,15 @@ from leishsim.video.synth import render_video  # noqa: E402
 SETTINGS = {"seed": 2019, "conditions": {"default": {}}}
 
 
-def other_package(checkout, folder):
-    """Import the package of ``checkout`` as ``leishsim_other`` from a renamed copy in ``folder``."""
+def other_package(checkout, folder, modules=("video.track", "video.analysis")):
+    """Import ``modules`` of the package of ``checkout`` as ``leishsim_other.<module>``, from
+    a renamed copy in ``folder``."""
     copy = Path(folder) / "leishsim_other"
     shutil.copytree(Path(checkout) / "workflow" / "leishsim", copy, ignore=shutil.ignore_patterns("__pycache__"))
     for path in copy.rglob("*.py"):
         path.write_text(re.sub(r"\bleishsim\b", "leishsim_other", path.read_text()))
     sys.path.insert(0, str(folder))
-    return import_module("leishsim_other.video.track"), import_module("leishsim_other.video.analysis")
+    return tuple(import_module(f"leishsim_other.{module}") for module in modules)
 
 
 def trace(track, analysis, frame, um_per_px, settings):

@@ -598,7 +598,7 @@ def test_invalid_input_raises(build, message):
 def test_not_a_knot_spline_is_scipys(knots):
     """The tube's own spline against SciPy's CubicSpline (not-a-knot ends by default): values,
     first and second derivatives inside and beyond the knots, to round-off."""
-    from leishsim.geometry.tube import NotAKnotSpline
+    from leishsim.geometry.spline import NotAKnotSpline
 
     rng = np.random.default_rng(knots)
     x, y = np.cumsum(rng.random(knots) + 0.1), rng.standard_normal((knots, 3))
@@ -611,7 +611,7 @@ def test_not_a_knot_spline_is_scipys(knots):
 
 
 def test_not_a_knot_spline_reproduces_a_cubic():
-    from leishsim.geometry.tube import NotAKnotSpline
+    from leishsim.geometry.spline import NotAKnotSpline
 
     x = np.array([0.0, 0.3, 1.0, 1.2, 2.5])
     cubic = np.stack([1 - 2 * x + 0.5 * x**3, x**2], axis=1)

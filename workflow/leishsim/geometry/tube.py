@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from .mesh import TriangleMesh, require_int, require_positive
+from .spline import NotAKnotSpline
 
 # 10-point Gauss–Legendre integrates the smooth spline speed |dX/dt| over one
 # segment to round-off
@@ -20,64 +21,6 @@ _NEWTON_ITERATIONS = 30
 # The double-reflection frame has a step-size error; march it on at least this many
 # steps whatever the band count, so the frame hardly depends on the resolution.
 _MIN_FRAME_STEPS = 256
-
-
-class NotAKnotSpline:
-    """The cubic spline through (knots[i], values[i]) with not-a-knot ends (de Boor 2001,
-    *A Practical Guide to Splines*, ch. IV): the third derivative is continuous at the second
-    and the last-but-one knot, so cubic data are reproduced exactly; three knots give the
-    parabola through them, two the line.
-
-    knots : (n,) increasing; values : (n, d). On segment i, with u = t − t_i, h_i = t_{i+1} − t_i
-    and the knot second derivatives M,
-
-        S(t) = y_i + b_i u + M_i u²/2 + (M_{i+1} − M_i) u³/(6 h_i),
-        b_i = (y_{i+1} − y_i)/h_i − h_i (2 M_i + M_{i+1})/6,
-
-    where M solves the continuity of S' at the interior knots,
-    h_{i−1} M_{i−1} + 2 (h_{i−1} + h_i) M_i + h_i M_{i+1} = 6 (Δ_i − Δ_{i−1}) with
-    Δ_i = (y_{i+1} − y_i)/h_i, and the two not-a-knot rows. The end segments continue
-    beyond the first and last knot. Written here rather than taken from SciPy, whose
-    interpolate package costs every solver job a third of a second to import.
-    """
-
-    def __init__(self, knots, values):
-        knots, values = np.asarray(knots, dtype=float), np.asarray(values, dtype=float)
-        n = len(knots)
-        if n < 2 or values.shape[0] != n or np.any(np.diff(knots) <= 0):
-            raise ValueError("a spline needs at least two increasing knots and a value at each")
-        h = np.diff(knots)
-        slopes = np.diff(values, axis=0) / h[:, None]
-        system, rhs = np.zeros((n, n)), np.zeros_like(values)
-        if n == 2:
-            system[[0, 1], [0, 1]] = 1.0  # a line: M = 0
-        elif n == 3:
-            # the parabola: M constant, fixed by the middle knot's continuity
-            system[0, :2], system[2, 1:] = (1.0, -1.0), (1.0, -1.0)
-        else:
-            system[0, :3] = h[1], -(h[0] + h[1]), h[0]
-            system[-1, -3:] = h[-1], -(h[-2] + h[-1]), h[-2]
-        for i in range(1, n - 1):
-            system[i, i - 1:i + 2] = h[i - 1], 2.0 * (h[i - 1] + h[i]), h[i]
-            rhs[i] = 6.0 * (slopes[i] - slopes[i - 1])
-        self.knots, self.values = knots, values
-        self.second = np.linalg.solve(system, rhs)
-        self._first = slopes - h[:, None] * (2.0 * self.second[:-1] + self.second[1:]) / 6.0
-
-    def __call__(self, t, derivative=0):
-        """S(t) (derivative 0), S'(t) (1) or S''(t) (2); t of any shape, result t.shape + (d,)."""
-        t = np.asarray(t, dtype=float)
-        i = np.clip(np.searchsorted(self.knots, t, side="right") - 1, 0, len(self.knots) - 2)
-        u = (t - self.knots[i])[..., None]
-        h = (self.knots[i + 1] - self.knots[i])[..., None]
-        low, high, first = self.second[i], self.second[i + 1], self._first[i]
-        if derivative == 0:
-            return self.values[i] + u * (first + u * (0.5 * low + u * (high - low) / (6.0 * h)))
-        if derivative == 1:
-            return first + u * (low + u * (high - low) / (2.0 * h))
-        if derivative == 2:
-            return low + u * (high - low) / h
-        raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")
 
 
 class _ArclengthCurve:

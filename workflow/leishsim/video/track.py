@@ -36,6 +36,8 @@ import cv2
 import numpy as np
 from numba import njit
 
+from leishsim.geometry.spline import not_a_knot_slopes
+
 #: arclength step of the resampled flagellum, µm
 ARCLENGTH_STEP_UM = 0.25
 
@@ -537,18 +539,11 @@ def _resample(points, step_px):
 @njit(cache=True)
 def _spline_resample(points, step_px):
     """The not-a-knot cubic spline through ``points`` (n, 2), n ≥ 2, parametrised by chord
-    length, resampled at equal arclength steps of ``step_px`` from its start: (k, 2).
-
-    The spline (de Boor 2001, *A Practical Guide to Splines*, ch. IV) has a continuous third
-    derivative at the second and the last but one knot; its slopes s_i at the knots solve
-    the tridiagonal system of C² continuity,
-    Δ_i s_(i−1) + 2(Δ_(i−1) + Δ_i) s_i + Δ_(i−1) s_(i+1) = 3(Δ_i m_(i−1) + Δ_(i−1) m_i),
-    with Δ_i the chord lengths and m_i the chords' slopes, closed by the two not-a-knot
-    rows (eliminated without pivoting: after the first row the system is diagonally
-    dominant). Through two points it is the line, through three the parabola. The same
-    spline as ``scipy.interpolate.CubicSpline``'s default, to round-off (unit test), in a
-    compiled loop: scipy's set-up was a fifth of the tracker's time. The arclength is
-    measured on the spline evaluated at 8n points, between which it is linear.
+    length (slopes: :func:`leishsim.geometry.spline.not_a_knot_slopes`, the spline of
+    ``scipy.interpolate.CubicSpline``'s default), resampled at equal arclength steps of
+    ``step_px`` from its start: (k, 2). Compiled: scipy's set-up was a fifth of the
+    tracker's time. The arclength is measured on the spline evaluated at 8n points, between
+    which it is linear.
     """
     n = points.shape[0]
     dx = np.empty(n - 1)
@@ -561,34 +556,7 @@ def _spline_resample(points, step_px):
     x[0] = 0.0
     for i in range(n - 1):
         x[i + 1] = x[i] + dx[i]
-    s = np.empty((n, 2))
-    if n == 2:
-        s[0], s[1] = slope[0], slope[0]
-    elif n == 3:
-        # the parabola's slopes: m_0 ± its second derivative's share across each chord
-        curvature = (slope[1] - slope[0]) / (dx[0] + dx[1])
-        s[0] = slope[0] - dx[0] * curvature
-        s[1] = slope[0] + dx[0] * curvature
-        s[2] = slope[1] + dx[1] * curvature
-    else:
-        lower, diagonal, upper = np.zeros(n), np.empty(n), np.zeros(n)
-        rhs = np.empty((n, 2))
-        span = x[2] - x[0]
-        diagonal[0], upper[0] = dx[1], span
-        rhs[0] = ((dx[0] + 2.0 * span) * dx[1] * slope[0] + dx[0] ** 2 * slope[1]) / span
-        for i in range(1, n - 1):
-            lower[i], diagonal[i], upper[i] = dx[i], 2.0 * (dx[i - 1] + dx[i]), dx[i - 1]
-            rhs[i] = 3.0 * (dx[i] * slope[i - 1] + dx[i - 1] * slope[i])
-        span = x[n - 1] - x[n - 3]
-        lower[n - 1], diagonal[n - 1] = span, dx[n - 3]
-        rhs[n - 1] = (dx[n - 2] ** 2 * slope[n - 3] + (2.0 * span + dx[n - 2]) * dx[n - 3] * slope[n - 2]) / span
-        for i in range(1, n):  # forward elimination, then back substitution
-            factor = lower[i] / diagonal[i - 1]
-            diagonal[i] -= factor * upper[i - 1]
-            rhs[i] -= factor * rhs[i - 1]
-        s[n - 1] = rhs[n - 1] / diagonal[n - 1]
-        for i in range(n - 2, -1, -1):
-            s[i] = (rhs[i] - upper[i] * s[i + 1]) / diagonal[i]
+    s = not_a_knot_slopes(x, dx, slope)
     # the cubic on chord i in powers of the distance u from its start, c0 + c1 u + c2 u² + c3 u³
     samples = 8 * n
     fine = np.empty((samples, 2))
