@@ -9,6 +9,7 @@ lines do not twist about the centreline.
 import math
 
 import numpy as np
+from numba import njit
 
 from .mesh import TriangleMesh, require_int, require_positive
 from .spline import NotAKnotSpline
@@ -76,11 +77,6 @@ class _ArclengthCurve:
         return self._spline(t), velocity / speed[:, None], curvature
 
 
-def _reflect(vector, mirror_normal):
-    """Reflection of vector in the plane through 0 perpendicular to mirror_normal."""
-    return vector - (2.0 * (mirror_normal @ vector) / (mirror_normal @ mirror_normal)) * mirror_normal
-
-
 def _initial_normal(tangent):
     """A unit vector ⟂ tangent: normalised tangent × x̂3, or tangent × x̂1 near x̂3.
 
@@ -92,13 +88,23 @@ def _initial_normal(tangent):
     return normal / np.linalg.norm(normal)
 
 
+@njit(cache=True)
+def _reflect(vector, mirror_normal):
+    """Reflection of vector (3,) in the plane through 0 perpendicular to mirror_normal (3,)."""
+    along = vector[0] * mirror_normal[0] + vector[1] * mirror_normal[1] + vector[2] * mirror_normal[2]
+    norm2 = mirror_normal[0] ** 2 + mirror_normal[1] ** 2 + mirror_normal[2] ** 2
+    return vector - (2.0 * along / norm2) * mirror_normal
+
+
+@njit(cache=True)
 def _rotation_minimising_normals(positions, tangents, first_normal):
-    """Rotation-minimising frame normals along sampled curve points, shape (n, 3).
+    """Rotation-minimising frame normals along sampled curve points (n, 3), shape (n, 3).
 
     Double reflection method (Wang, Jüttler, Zheng & Liu 2008, ACM Trans. Graph.
     27(1):2): reflect the frame in the bisecting plane of the chord x_{i+1} − x_i,
     then in the plane that carries the reflected tangent onto t_{i+1}. Both maps are
-    orthogonal, so each normal stays a unit vector ⟂ its tangent.
+    orthogonal, so each normal stays a unit vector ⟂ its tangent. Compiled: a tube marches
+    its frame over hundreds of steps, three reflections each, for every flagellum mesh.
     """
     normals = np.empty_like(positions)
     normals[0] = first_normal
