@@ -2,6 +2,9 @@
 # Leishmania mexicana, rebuilt from configuration. This file is the table of contents;
 # the rules live in workflow/rules/, one file per figure/table family.
 import sys
+from pathlib import Path
+
+import yaml
 
 from jsonschema import ValidationError
 from snakemake.exceptions import WorkflowError
@@ -11,7 +14,7 @@ min_version("9.0")
 
 # The checkout's own package, also at parse time (config messages, rule sources).
 sys.path.insert(0, f"{workflow.basedir}/workflow")
-from leishsim.config_errors import config_error_message
+from leishsim.config_errors import config_error_message, unemptied_mappings
 
 
 configfile: "config/config.yaml"
@@ -23,6 +26,16 @@ except WorkflowError as error:
     if not isinstance(error.__context__, ValidationError):
         raise
     raise WorkflowError(f"invalid config\n{config_error_message(error.__context__)}") from None
+
+# Config files merge key by key, so an empty mapping in a user's file that the merge fills
+# would change nothing while it reads as if it emptied the section: refused, not merged.
+for _file in workflow.overwrite_configfiles:
+    _empty = unemptied_mappings(yaml.safe_load(Path(_file).read_text()), config)
+    if _empty:
+        raise WorkflowError(
+            f"invalid config file {_file}: {', '.join(_empty)} set to {{}}\n"
+            "config files merge key by key into config/config.yaml, so an empty mapping removes nothing; "
+            "to build a part only, name its output file as the target (README, Running)")
 
 
 report: "workflow/report/workflow.rst"

@@ -169,6 +169,9 @@ def test_run_spec_fills_its_defaults_once_and_round_trips():
     ({"steps_per_beat": 1}, "steps_per_beat must be an integer ≥ 2"),
     ({"wall_force": -1.0}, "wall_force must be ≥ 0"),
     ({"body_volume_factor": 0.0}, "body_volume_factor must be positive"),
+    ({"theta_over_pi": 1.7}, r"theta_over_pi must be in \[0, 1\], got 1.7"),
+    ({"roll_over_pi": 1000.0}, r"roll_over_pi must be in \[-1, 1\], got 1000.0"),
+    ({"theta_over_pi": float("nan")}, r"theta_over_pi must be in \[0, 1\], got nan"),
 ])
 def test_bad_run_specs_are_refused_by_name(changes, message):
     with pytest.raises(ValueError, match=message):
@@ -250,3 +253,17 @@ def test_sweep_ends_pick_the_smallest_and_largest_value_of_each_sweep():
         sweep_ends(table, {"shape": "aspect_ratio"})
     with pytest.raises(ValueError, match="with a column 'aspect_ratio'"):
         sweep_ends(table, {"body": "aspect_ratio"})
+
+
+def test_a_start_is_checked_against_the_wall_held_over_its_first_beat():
+    """At (0.5π, 0.25) the parallel cell clears the wall, but its beat, held there, reaches
+    0.375 − 0.25 = 0.125 into it (the parallel cell's lowest point, test_promastigote); high
+    enough, it clears every phase; pointing into the wall it starts inside it."""
+    from leishsim.analysis.runs import start_clearance
+    from leishsim.swimmer.promastigote import VirtualPromastigote
+
+    cell = VirtualPromastigote()
+    at_start, lowest, fraction = start_clearance(cell, spec(theta_over_pi=0.5, h=0.25))
+    assert at_start > 0.0 and lowest == pytest.approx(-0.125, abs=2e-3) and 0.0 < fraction < 1.0
+    assert start_clearance(cell, spec(theta_over_pi=0.5, h=0.4))[1] > 0.0
+    assert start_clearance(cell, spec(theta_over_pi=0.02, h=0.1))[0] < -1.0

@@ -90,3 +90,29 @@ def test_a_phase_asked_again_reuses_its_flagellum_and_others_do_not_mix():
     np.testing.assert_array_equal(pusher.flagellum(0.7).vertices, first.vertices)  # same φ, same shape
     longer = VirtualPromastigote(cell.morphology.with_body_scaled(1.2), cell.beat)
     assert longer.flagellum(0.7) is not first
+
+
+def test_lowest_points_lie_just_below_the_meshes_lowest():
+    """The exact surfaces' lowest point against the paper mesh's (vertices and edge
+    midpoints), both modes, random orientations and times: never above it, and within the
+    documented 0.007, most of it at the caps."""
+    from leishsim.dynamics.velocity import lab_mesh, minimum_gap
+    from leishsim.swimmer.frames import rolled_orientation
+
+    rng = np.random.default_rng(5)
+    for mode in ("puller", "pusher"):
+        cell = VirtualPromastigote().with_mode(mode)
+        orientations = np.stack([rolled_orientation(theta, roll) for theta, roll in
+                                 zip(rng.uniform(0.0, np.pi, 12), rng.uniform(-np.pi, np.pi, 12))])
+        times = rng.uniform(0.0, cell.period, 3)
+        lowest = cell.lowest_points(times, orientations)
+        assert lowest.shape == (12, 3)
+        meshes = np.array([[minimum_gap(lab_mesh(cell, t, np.zeros(3), q)) for t in times] for q in orientations])
+        # measured 2026-12-20: up to 6.6e-3 above, over 60 such configurations of each mode; never
+        # below by more than the sampling of the minimum, (Δξ)² A k²/8 = 1e-6
+        assert np.all(meshes - lowest >= -1e-6) and np.all(meshes - lowest < 0.007)
+        np.testing.assert_array_equal(cell.lowest_points(times, orientations[0]), lowest[0])
+    # the parallel cell, beat plane containing the wall normal: the beat reaches 2A = 0.36 below
+    # the axis at its deepest, the tube's radius 0.015 below that
+    parallel = VirtualPromastigote().lowest_points(np.arange(64) / 64 / 2.8, rolled_orientation(0.5 * np.pi, 0.0))
+    assert parallel.min() == pytest.approx(-0.375, abs=2e-3)

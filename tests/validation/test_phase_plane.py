@@ -4,8 +4,8 @@
 import numpy as np
 import pytest
 
-from leishsim.analysis.phase_plane import (COLUMNS, averaging_error, beat_averaged_velocity, contact_height,
-                                           phase_plane_chunk, phase_velocities, plane_swimmer, time_reversed)
+from leishsim.analysis.phase_plane import (COLUMNS, averaging_error, beat_averaged_velocity, clear_heights,
+                                           contact_height, phase_plane_chunk, phase_velocities, plane_swimmer, time_reversed)
 from leishsim.dynamics import instantaneous_velocity
 from leishsim.dynamics.velocity import lab_mesh, minimum_gap
 from leishsim.swimmer.frames import planar_configuration
@@ -112,6 +112,18 @@ def test_contact_height_is_where_the_lowest_phase_touches():
     assert min(gaps) == pytest.approx(0.0, abs=1e-12)
     # facing away, the body's rear pole is lowest: h at contact is the body length
     assert contact_height(PULLER, np.pi, n_phases=n_phases) == pytest.approx(COARSE.body_length, rel=0.02)
+
+
+def test_clear_heights_bound_the_mask_from_above():
+    """The config check's heights (exact surfaces, no mesh) against the mask's (the paper
+    mesh's contact height at 4n phases, plus the contact gap): never below, so a grid the
+    check refuses has no point the job would solve, and within the documented 0.007."""
+    cell = VirtualPromastigote()
+    thetas = np.pi * np.array([0.1, 0.35, 0.5, 0.65, 0.9])
+    clear = clear_heights(cell, thetas, n_phases=4, contact_gap=1e-3)
+    mask = np.array([contact_height(cell, theta, n_phases=16) for theta in thetas]) + 1e-3
+    # measured 2026-12-20: 0 to 6.3e-3 above on the paper planes' grids (n = 16)
+    assert np.all(clear - mask >= -1e-12) and np.all(clear - mask < 0.007)
 
 
 def test_chunk_masks_configurations_that_touch_the_wall():

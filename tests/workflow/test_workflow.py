@@ -350,6 +350,37 @@ def test_a_figure_cell_outside_the_population_is_named(tmp_path):
     assert "Job stats" not in message
 
 
+def _video(name):
+    return {"name": name, "path": "my.avi", "fps": 100.0, "um_per_px": 0.1, "condition": "mine"}
+
+
+@pytest.mark.parametrize("overrides, expected", [
+    ({"long_time": {"runs": {"collision": {"theta_over_pi": 1.7}}}},
+     ["config key long_time.runs.collision.theta_over_pi = 1.7", "≤ 1"]),
+    ({"long_time": {"runs": {"collision": {"roll_over_pi": 1000}}}},
+     ["config key long_time.runs.collision.roll_over_pi = 1000", "≤ 1"]),
+    ({"long_time": {"runs": {"collision": {"theta_over_pi": 0.02, "h": 0.1}}}},
+     ["config key long_time.runs.collision = ", "into the wall at the start", "allowed: h above"]),
+    ({"long_time": {"runs": {"collision": {"theta_over_pi": 0.5, "h": 0.25}}}},
+     ["config key long_time.runs.collision = ", "within its first beat", "or a wall_force > 0"]),
+    ({"phase_planes": {"planes": {"puller": {"h": {"start": 0.01, "stop": 0.05, "points": 3}}}}},
+     ["config key phase_planes.planes.puller.h = ", "every point of the grid reaches the wall", "allowed: a grid"]),
+    ({"phase_planes": {"planes": {"puller": {"h": {"start": 2.0, "stop": 0.6, "points": 5}}}}},
+     ["config key phase_planes.planes.puller.h = ", "the grid's stop is below its start", "allowed: stop ≥ start"]),
+    ({"phase_planes": {"planes": {}}}, ["bad.yaml: phase_planes.planes set to {}", "merge key by key"]),
+    ({"videos": [_video("mine"), _video("mine")]},
+     ["config key videos[].name = [\"mine\"]: given to more than one video", "a name of its own"]),
+    ({"videos": [_video("..")]}, ["config key videos[0].name = \"..\"", "does not match"]),
+])
+def test_a_bad_config_value_is_refused_before_any_job(tmp_path, overrides, expected):
+    """What a job would reject, or would run silently (a start in the wall, an angle of 1.7π,
+    a plane with no point to solve, two videos writing one file), is named when the
+    config is read: the key, the value and what is allowed, in a few lines."""
+    message = config_error(tmp_path, overrides)
+    assert all(part in message for part in expected), message
+    assert "Job stats" not in message and len(message.splitlines()) < 16, message
+
+
 def test_lint_reports_nothing():
     run = snakemake("--lint", cwd=REPO)
     assert run.returncode == 0, run.stdout + run.stderr

@@ -45,6 +45,31 @@ def _deepest(error):
     return error
 
 
+def config_value_message(key, value, problem, allowed):
+    """The lines of a config value that passes the schema but not a check of the workflow's
+    own (a start in the wall, a grid below contact): the dotted ``key``, its ``value``, the
+    ``problem`` and what is ``allowed``, laid out as :func:`config_error_message`'s."""
+    shown = json.dumps(value, default=str)
+    shown = shown if len(shown) <= 120 else shown[:117] + "..."
+    return f"config key {key} = {shown}: {problem}\nallowed: {allowed}"
+
+
+def unemptied_mappings(content, merged, path=()):
+    """The dotted keys at which a config file's ``content`` sets an empty mapping, ``{}``,
+    while the ``merged`` config still holds entries there. Snakemake merges config files key
+    by key, so such an entry removes nothing from the file below it, though it reads as if it
+    did. (An empty mapping that the merge keeps empty, such as an imaging condition without
+    overrides, is meant as written.)"""
+    keys = []
+    for key, value in content.items() if isinstance(content, dict) else ():
+        below = merged.get(key) if isinstance(merged, dict) else None
+        if isinstance(value, dict) and value:
+            keys += unemptied_mappings(value, below, (*path, key))
+        elif isinstance(value, dict) and below:
+            keys.append(key_path((*path, key)))
+    return keys
+
+
 def config_error_message(error):
     """A few lines naming the config key of a :class:`jsonschema.ValidationError`, its value
     and what the schema allows there, with the key's description."""

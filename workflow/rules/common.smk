@@ -4,8 +4,13 @@ import os
 import re
 from pathlib import Path
 
-from leishsim.analysis.phase_plane import FIELD_KEYS, theta_chunks, time_reversal_sources
+import numpy as np
+
+from leishsim.analysis.phase_plane import (FIELD_KEYS, clear_heights, grid_values, plane_swimmer, theta_chunks,
+                                           time_reversal_sources)
 from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
+from leishsim.analysis.runs import run_swimmer, start_clearance
+from leishsim.config_errors import config_value_message
 from leishsim.import_closure import import_closure
 from leishsim.io import run_table_path
 
@@ -47,6 +52,11 @@ COMPARISON = "8. Comparison with the study: the findings F1-F6"
 # The video products (video.smk): the synthetic population's cells per imaging condition,
 # and the users' own videos from the config.
 USER_VIDEOS = {video["name"]: video for video in config["videos"]}
+if len(USER_VIDEOS) < len(config["videos"]):
+    _names = [video["name"] for video in config["videos"]]
+    _twice = sorted({name for name in _names if _names.count(name) > 1})
+    raise ValueError(config_value_message("videos[].name", _twice, "given to more than one video, whose outputs "
+                                          "would overwrite each other", "a name of its own for each video"))
 CONDITION_PATTERN = "|".join(config["video"]["conditions"])
 POPULATION_RUNS = config["population_runs"]
 
@@ -109,6 +119,22 @@ def truths(condition):
 # computed in chunk jobs of phase_planes.thetas_per_job angles.
 PHASE_PLANES = config["phase_planes"]["planes"]
 PLANE_PATTERN = "|".join(PHASE_PLANES)
+for _plane, _settings in PHASE_PLANES.items():
+    for _key in ("h", "theta_over_pi"):
+        if _settings[_key]["stop"] < _settings[_key]["start"]:
+            raise ValueError(config_value_message(f"phase_planes.planes.{_plane}.{_key}", _settings[_key],
+                                                  "the grid's stop is below its start", "stop ≥ start"))
+    # refused only when surely all masked: the surfaces' contact heights lie at most 0.007
+    # above the mesh's, far within a flagellum diameter
+    _lowest_clear = clear_heights(plane_swimmer(config["swimmer"], config["beat"], _settings),
+                                  np.pi * grid_values(_settings["theta_over_pi"]),
+                                  n_phases=config["phase_planes"]["n_phases"],
+                                  contact_gap=config["phase_planes"]["contact_gap"]).min()
+    if grid_values(_settings["h"]).max() < _lowest_clear - config["swimmer"]["flagellum_diameter"]:
+        raise ValueError(config_value_message(
+            f"phase_planes.planes.{_plane}.h", _settings["h"], "every point of the grid reaches the wall at some "
+            "phase of the beat (below contact at every θ of the plane), so the plane has no point to solve",
+            f"a grid reaching above h = {_lowest_clear:.3g}, the lowest height clear of the wall at the plane's angles"))
 REVERSED_PLANES = time_reversal_sources(PHASE_PLANES)
 COMPUTED_PLANE_PATTERN = "|".join(plane for plane in PHASE_PLANES if plane not in REVERSED_PLANES)
 REVERSED_PLANE_PATTERN = "|".join(REVERSED_PLANES) or "(?!)"
@@ -149,6 +175,31 @@ SWEEP_RUNS = {
     for sweep, settings in SWEEPS.items()
 }
 
+
+
+
+def check_start(key, spec):
+    """Refuse a run (config key ``key``) whose cell meets the wall at its start, or, held
+    there, within its first beat when no wall force acts: such a run would stop at contact
+    before it had beaten once (:func:`leishsim.analysis.runs.start_clearance`)."""
+    at_start, lowest, fraction = start_clearance(run_swimmer(config["swimmer"], config["beat"], spec), spec)
+    start = {"theta_over_pi": spec.theta_over_pi, "h": spec.h, "roll_over_pi": spec.roll_over_pi}
+    if at_start <= 0.0:
+        raise ValueError(config_value_message(
+            key, start, f"the cell's surface reaches {-at_start:.3g} into the wall at the start (10 µm)",
+            f"h above {spec.h - at_start:.3g} at this angle, roll and start phase"))
+    if lowest <= 0.0 and spec.wall_force == 0:
+        raise ValueError(config_value_message(
+            key, start, f"held at its start, the cell's beat reaches {-lowest:.3g} into the wall {fraction:g} of a "
+            "beat later (10 µm): without a wall force the run would stop at contact within its first beat",
+            f"h above {spec.h - lowest:.3g} at this angle and roll, or a wall_force > 0"))
+
+
+for _name, _spec in LONG_TIME_RUNS.items():
+    check_start(f"long_time.runs.{_name}", _spec)
+for _sweep, _specs in SWEEP_RUNS.items():
+    for _value, _spec in zip(SWEEPS[_sweep]["values"], _specs):
+        check_start(f"sweeps.{_sweep}.run (with {SWEEPS[_sweep]['parameter']} = {_value:g})", _spec)
 
 ALIGNMENT_RATES = config["long_time"]["alignment_rates"]
 # the step-convergence controls: each a run at the production step and the same run at a smaller one

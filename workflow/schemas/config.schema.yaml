@@ -221,8 +221,14 @@ properties:
               type: number
               exclusiveMinimum: 0
             h:
-              description: Grid of heights h, evenly spaced.
-              $ref: "#/$defs/grid"
+              description: >
+                Grid of heights h, evenly spaced, above 0; a grid whose every point reaches the
+                wall (below contact at every θ of the plane) is refused when the config is read.
+              allOf:
+                - $ref: "#/$defs/grid"
+                - properties:
+                    start: {exclusiveMinimum: 0}
+                    stop: {exclusiveMinimum: 0}
             theta_over_pi:
               description: Grid of angles θ/π within [0, 1] (the mirror symmetry gives the rest), evenly spaced.
               allOf:
@@ -235,7 +241,9 @@ properties:
               type: array
               items:
                 type: array
-                items: {type: number}
+                prefixItems:
+                  - {type: number, minimum: 0, maximum: 1}
+                  - {type: number, exclusiveMinimum: 0}
                 minItems: 2
                 maxItems: 2
   long_time:
@@ -436,7 +444,12 @@ properties:
       additionalProperties: false
       required: [name, path, fps, um_per_px, condition]
       properties:
-        name: {type: string, pattern: "^[A-Za-z0-9_.-]+$", description: Identifier used in output names.}
+        name:
+          type: string
+          pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]*$"
+          description: >
+            Identifier used in output names, unique among the videos: letters, digits, _, - and .,
+            not starting with a dot or a dash.
         path: {type: string, description: AVI or TIFF stack, relative to the working directory or absolute.}
         fps: {type: number, exclusiveMinimum: 0, description: Frames per second.}
         um_per_px: {type: number, exclusiveMinimum: 0, description: Micrometres per pixel.}
@@ -617,7 +630,7 @@ $defs:
     required: [start, stop, points]
     properties:
       start: {type: number, description: First value.}
-      stop: {type: number, description: Last value (≥ start).}
+      stop: {type: number, description: Last value (≥ start; checked when the config is read).}
       points: {type: integer, minimum: 2, description: Number of evenly spaced values.}
   run:
     description: >
@@ -628,10 +641,19 @@ $defs:
     required: [mode, theta_over_pi, h, beats, wall_force]
     properties:
       mode: {enum: [puller, pusher], description: Direction of the beat's wave.}
-      theta_over_pi: {type: number, description: Initial angle θ/π of the cell axis from the direction into the wall.}
-      h: {type: number, exclusiveMinimum: 0, description: Initial height of the flagellar base.}
+      theta_over_pi: {type: number, minimum: 0, maximum: 1,
+                      description: Initial angle θ/π of the cell axis from the direction into the wall.}
+      h:
+        type: number
+        exclusiveMinimum: 0
+        description: >
+          Initial height of the flagellar base. The cell's surface must clear the wall at the
+          start and, for a run without the wall force, held there over its first beat, which
+          would otherwise end at contact at once (checked when the config is read).
       roll_over_pi:
         type: number
+        minimum: -1
+        maximum: 1
         description: Initial roll ψ/π of the beat plane about the cell axis (0, the default, contains the wall normal).
       start_phase:
         type: number

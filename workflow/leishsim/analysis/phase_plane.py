@@ -193,6 +193,18 @@ def grid_values(grid):
     return np.linspace(grid["start"], grid["stop"], grid["points"])
 
 
+def clear_heights(swimmer, thetas, *, n_phases, contact_gap):
+    """For each angle of ``thetas`` (radians, (m,)), the height above which the mask of
+    :func:`beat_averaged_column` surely leaves a configuration to solve: the contact height
+    at its 4n phases from the exact surfaces
+    (:meth:`~leishsim.swimmer.promastigote.VirtualPromastigote.lowest_points`, at most 0.007
+    below the mesh's), plus ``contact_gap``. Shape (m,); cheap enough for the workflow to
+    check every plane's grid when it reads the config."""
+    thetas = np.atleast_1d(np.asarray(thetas, dtype=float))
+    orientations = np.stack([rolled_orientation(theta, 0.0) for theta in thetas])
+    return contact_gap - swimmer.lowest_points(phase_times(swimmer, 4 * n_phases), orientations).min(axis=1)
+
+
 def plane_swimmer(swimmer, beat, plane):
     """The swimmer of a phase-plane config entry: the ``swimmer`` and ``beat`` sections
     (dicts) with the plane's ``mode`` and its body volume scaled by ``body_volume_factor``."""

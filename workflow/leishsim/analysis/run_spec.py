@@ -14,6 +14,10 @@ Snakefile loads it. Simulating a spec: :mod:`leishsim.analysis.runs`.
 import math
 from dataclasses import MISSING, asdict, dataclass, fields
 
+#: the ranges of the start's angles over π: θ from the direction into the wall, [0, π], and
+#: the roll ψ about the cell axis, [−π, π] (a value beyond would name the same start twice)
+ANGLE_RANGES = {"theta_over_pi": (0.0, 1.0), "roll_over_pi": (-1.0, 1.0)}
+
 #: the optional body changes of a run, applied in this order (:func:`run_swimmer`)
 BODY_CHANGES = ("body_length", "aspect_ratio", "body_volume_factor")
 
@@ -51,9 +55,9 @@ class RunSpec:
         problems = []
         if self.mode not in ("puller", "pusher"):
             problems.append(f"mode must be 'puller' or 'pusher', got {self.mode!r}")
-        for name in ("theta_over_pi", "roll_over_pi"):
-            if not math.isfinite(getattr(self, name)):
-                problems.append(f"{name} must be finite, got {getattr(self, name)!r}")
+        for name, (low, high) in ANGLE_RANGES.items():
+            if not low <= getattr(self, name) <= high:
+                problems.append(f"{name} must be in [{low:g}, {high:g}], got {getattr(self, name)!r}")
         for name in ("h", "beats", *BODY_CHANGES):
             value = getattr(self, name)
             if value is not None and not value > 0:

@@ -63,3 +63,21 @@ def swimmer_of(parameters):
     if "run" in parameters:
         return run_swimmer(parameters["swimmer"], parameters["beat"], RunSpec.from_config(parameters["run"]))
     return VirtualPromastigote.from_config(parameters["swimmer"], parameters["beat"])
+
+
+#: phases of the first beat at which a run's start is checked against the wall
+START_CHECK_PHASES = 16
+
+
+def start_clearance(cell, run, phases=START_CHECK_PHASES):
+    """The start of ``run`` (a :class:`~leishsim.analysis.run_spec.RunSpec` of swimmer
+    ``cell``) against the wall, the configuration held: (gap at t0 = start_phase · T, the
+    lowest gap at ``phases`` equally spaced times of the first beat from t0, the beat
+    fraction after t0 at which it falls). Gaps from the exact surfaces
+    (:meth:`~leishsim.swimmer.promastigote.VirtualPromastigote.lowest_points`), in 10 µm;
+    cheap enough to check every run when the workflow reads the config."""
+    fractions = np.arange(phases) / phases
+    gaps = run.h + cell.lowest_points((run.start_phase + fractions) * cell.period,
+                                      rolled_orientation(run.theta, run.roll))
+    lowest = int(np.argmin(gaps))
+    return float(gaps[0]), float(gaps[lowest]), float(fractions[lowest])

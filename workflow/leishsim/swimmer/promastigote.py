@@ -74,6 +74,38 @@ class VirtualPromastigote:
         velocity, and a trajectory meets the phases of its steps again in every beat."""
         return _flagellum_mesh(self, float(phase))
 
+    def lowest_points(self, times, orientations, samples=CENTRELINE_SAMPLES):
+        """Lab x̂1 of the cell's lowest surface point at each time of ``times`` (n,) in each
+        orientation Q of ``orientations`` (3, 3) or (m, 3, 3), the base at the origin: shape
+        (n,) or (m, n). No mesh is built.
+
+        The body ellipsoid's exactly: (Q c)₁ − √(Σ_j (Q_1j a_j)²) for its centre c and
+        semi-axes a. The flagellum's: the minimum over ``samples`` points of its meshed
+        centreline, equally spaced in ξ, of x̂1 − r √(1 − τ₁²), the lowest point of the tube's
+        circle of radius r about the unit tangent τ ∝ Q (1, ∂x2/∂ξ, 0): exact along the tube,
+        and below the end caps by less than r/2. A mesh's vertices lie on these surfaces, so
+        its lowest point is at or above this one (by up to 0.007 for the paper's cell, most of
+        it at the caps), but for the sampling of the minimum: (Δξ)² A k²/8, 1e-6 at the
+        paper's beat and 1025 samples.
+        """
+        rows = np.asarray(orientations, dtype=float)[..., 0, :]  # x̂1 · Q: the first row
+        single = rows.ndim == 1
+        rows = np.atleast_2d(rows)[:, None, None, :]  # (m, 1, 1, 3)
+        morphology, beat = self.morphology, self.beat
+        a, b = morphology.body_length / 2, morphology.body_diameter / 2
+        body = -a * rows[:, 0, 0, 0] - np.sqrt((a * rows[:, 0, 0, 0]) ** 2
+                                               + b * b * (rows[:, 0, 0, 1] ** 2 + rows[:, 0, 0, 2] ** 2))
+        phases = beat.phase(np.atleast_1d(np.asarray(times, dtype=float)))[:, None]
+        start = beat.parameter_at(morphology.flagellum_base_gap, phases)
+        xi = start + (beat.parameter_at(morphology.flagellum_length, phases) - start) * np.linspace(0.0, 1.0, samples)
+        heights = xi * rows[..., 0] + beat.displacement(xi, phases) * rows[..., 1]  # (m, n, samples)
+        slope = beat.slope(xi, phases)
+        tangent_x1 = (rows[..., 0] + slope * rows[..., 1]) / np.sqrt(1.0 + slope * slope)
+        radius = morphology.flagellum_diameter / 2
+        flagellum = np.min(heights - radius * np.sqrt(np.clip(1.0 - tangent_x1**2, 0.0, 1.0)), axis=2)
+        lowest = np.minimum(body[:, None], flagellum)
+        return lowest[0] if single else lowest
+
     def mesh(self, t):
         """Body and flagellum at time t, merged, cell frame (body vertices first)."""
         return merge(self.body, self.flagellum(self.beat.phase(t)))
