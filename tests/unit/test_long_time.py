@@ -259,7 +259,7 @@ def test_a_start_is_checked_against_the_wall_held_over_its_first_beat():
     """At (0.5π, 0.25) the parallel cell clears the wall, but its beat, held there, reaches
     0.375 − 0.25 = 0.125 into it (the parallel cell's lowest point, test_promastigote); high
     enough, it clears every phase; pointing into the wall it starts inside it."""
-    from leishsim.analysis.runs import start_clearance
+    from leishsim.analysis.runs import start_clearance, start_problem
     from leishsim.swimmer.promastigote import VirtualPromastigote
 
     cell = VirtualPromastigote()
@@ -267,3 +267,8 @@ def test_a_start_is_checked_against_the_wall_held_over_its_first_beat():
     assert at_start > 0.0 and lowest == pytest.approx(-0.125, abs=2e-3) and 0.0 < fraction < 1.0
     assert start_clearance(cell, spec(theta_over_pi=0.5, h=0.4))[1] > 0.0
     assert start_clearance(cell, spec(theta_over_pi=0.02, h=0.1))[0] < -1.0
+    # refused without the force, allowed with it (the force lifts the cell before the beat reaches)
+    problem, allowed = start_problem(cell, spec(theta_over_pi=0.5, h=0.25))
+    assert "within its first beat" in problem and allowed.startswith("h above 0.37")
+    assert start_problem(cell, spec(theta_over_pi=0.5, h=0.25, wall_force=1e4)) is None
+    assert "at the start" in start_problem(cell, spec(theta_over_pi=0.02, h=0.1, wall_force=1e4))[0]

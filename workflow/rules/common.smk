@@ -4,12 +4,9 @@ import os
 import re
 from pathlib import Path
 
-import numpy as np
-
-from leishsim.analysis.phase_plane import (FIELD_KEYS, clear_heights, grid_values, plane_swimmer, theta_chunks,
-                                           time_reversal_sources)
+from leishsim.analysis.phase_plane import FIELD_KEYS, grid_problem, plane_swimmer, theta_chunks, time_reversal_sources
 from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
-from leishsim.analysis.runs import run_swimmer, start_clearance
+from leishsim.analysis.runs import run_swimmer, start_problem
 from leishsim.config_errors import config_value_message
 from leishsim.import_closure import import_closure
 from leishsim.io import run_table_path
@@ -120,21 +117,11 @@ def truths(condition):
 PHASE_PLANES = config["phase_planes"]["planes"]
 PLANE_PATTERN = "|".join(PHASE_PLANES)
 for _plane, _settings in PHASE_PLANES.items():
-    for _key in ("h", "theta_over_pi"):
-        if _settings[_key]["stop"] < _settings[_key]["start"]:
-            raise ValueError(config_value_message(f"phase_planes.planes.{_plane}.{_key}", _settings[_key],
-                                                  "the grid's stop is below its start", "stop ≥ start"))
-    # refused only when surely all masked: the surfaces' contact heights lie at most 0.007
-    # above the mesh's, far within a flagellum diameter
-    _lowest_clear = clear_heights(plane_swimmer(config["swimmer"], config["beat"], _settings),
-                                  np.pi * grid_values(_settings["theta_over_pi"]),
-                                  n_phases=config["phase_planes"]["n_phases"],
-                                  contact_gap=config["phase_planes"]["contact_gap"]).min()
-    if grid_values(_settings["h"]).max() < _lowest_clear - config["swimmer"]["flagellum_diameter"]:
-        raise ValueError(config_value_message(
-            f"phase_planes.planes.{_plane}.h", _settings["h"], "every point of the grid reaches the wall at some "
-            "phase of the beat (below contact at every θ of the plane), so the plane has no point to solve",
-            f"a grid reaching above h = {_lowest_clear:.3g}, the lowest height clear of the wall at the plane's angles"))
+    _problem = grid_problem(plane_swimmer(config["swimmer"], config["beat"], _settings), _settings,
+                            n_phases=config["phase_planes"]["n_phases"], contact_gap=config["phase_planes"]["contact_gap"])
+    if _problem:
+        _key, *_why = _problem
+        raise ValueError(config_value_message(f"phase_planes.planes.{_plane}.{_key}", _settings[_key], *_why))
 REVERSED_PLANES = time_reversal_sources(PHASE_PLANES)
 COMPUTED_PLANE_PATTERN = "|".join(plane for plane in PHASE_PLANES if plane not in REVERSED_PLANES)
 REVERSED_PLANE_PATTERN = "|".join(REVERSED_PLANES) or "(?!)"
@@ -176,23 +163,12 @@ SWEEP_RUNS = {
 }
 
 
-
-
 def check_start(key, spec):
-    """Refuse a run (config key ``key``) whose cell meets the wall at its start, or, held
-    there, within its first beat when no wall force acts: such a run would stop at contact
-    before it had beaten once (:func:`leishsim.analysis.runs.start_clearance`)."""
-    at_start, lowest, fraction = start_clearance(run_swimmer(config["swimmer"], config["beat"], spec), spec)
-    start = {"theta_over_pi": spec.theta_over_pi, "h": spec.h, "roll_over_pi": spec.roll_over_pi}
-    if at_start <= 0.0:
-        raise ValueError(config_value_message(
-            key, start, f"the cell's surface reaches {-at_start:.3g} into the wall at the start (10 µm)",
-            f"h above {spec.h - at_start:.3g} at this angle, roll and start phase"))
-    if lowest <= 0.0 and spec.wall_force == 0:
-        raise ValueError(config_value_message(
-            key, start, f"held at its start, the cell's beat reaches {-lowest:.3g} into the wall {fraction:g} of a "
-            "beat later (10 µm): without a wall force the run would stop at contact within its first beat",
-            f"h above {spec.h - lowest:.3g} at this angle and roll, or a wall_force > 0"))
+    """Refuse a run (config key ``key``) whose start :func:`leishsim.analysis.runs.start_problem` refuses."""
+    problem = start_problem(run_swimmer(config["swimmer"], config["beat"], spec), spec)
+    if problem:
+        start = {"theta_over_pi": spec.theta_over_pi, "h": spec.h, "roll_over_pi": spec.roll_over_pi}
+        raise ValueError(config_value_message(key, start, *problem))
 
 
 for _name, _spec in LONG_TIME_RUNS.items():

@@ -205,6 +205,24 @@ def clear_heights(swimmer, thetas, *, n_phases, contact_gap):
     return contact_gap - swimmer.lowest_points(phase_times(swimmer, 4 * n_phases), orientations).min(axis=1)
 
 
+def grid_problem(swimmer, plane, *, n_phases, contact_gap):
+    """Why the grids of a phase-plane config entry are refused, as (key, problem, what is
+    allowed), or None: a grid whose stop is below its start, or an h grid whose every point
+    is surely masked, its highest h below :func:`clear_heights` at every θ by more than a
+    flagellum diameter (the surfaces' heights lie at most 0.007 above the mesh's)."""
+    for key in ("h", "theta_over_pi"):
+        if plane[key]["stop"] < plane[key]["start"]:
+            return key, "the grid's stop is below its start", "stop ≥ start"
+    lowest_clear = clear_heights(swimmer, np.pi * grid_values(plane["theta_over_pi"]), n_phases=n_phases,
+                                 contact_gap=contact_gap).min()
+    if grid_values(plane["h"]).max() < lowest_clear - swimmer.morphology.flagellum_diameter:
+        return ("h", "every point of the grid reaches the wall at some phase of the beat (below contact at every "
+                "θ of the plane), so the plane has no point to solve",
+                f"a grid reaching above h = {lowest_clear:.3g}, the lowest height clear of the wall at the plane's "
+                "angles")
+    return None
+
+
 def plane_swimmer(swimmer, beat, plane):
     """The swimmer of a phase-plane config entry: the ``swimmer`` and ``beat`` sections
     (dicts) with the plane's ``mode`` and its body volume scaled by ``body_volume_factor``."""

@@ -81,3 +81,19 @@ def start_clearance(cell, run, phases=START_CHECK_PHASES):
                                       rolled_orientation(run.theta, run.roll))
     lowest = int(np.argmin(gaps))
     return float(gaps[0]), float(gaps[lowest]), float(fractions[lowest])
+
+
+def start_problem(cell, run):
+    """Why the start of ``run`` is refused, as (problem, what is allowed), or None: the cell
+    meets the wall at its start, or, held there, within its first beat when no wall force
+    acts, so that the run would stop at contact before it had beaten once
+    (:func:`start_clearance`)."""
+    at_start, lowest, fraction = start_clearance(cell, run)
+    if at_start <= 0.0:
+        return (f"the cell's surface reaches {-at_start:.3g} into the wall at the start (10 µm)",
+                f"h above {run.h - at_start:.3g} at this angle, roll and start phase")
+    if lowest <= 0.0 and run.wall_force == 0:
+        return (f"held at its start, the cell's beat reaches {-lowest:.3g} into the wall {fraction:g} of a beat "
+                "later (10 µm): without a wall force the run would stop at contact within its first beat",
+                f"h above {run.h - lowest:.3g} at this angle and roll, or a wall_force > 0")
+    return None
