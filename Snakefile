@@ -15,6 +15,7 @@ min_version("9.0")
 # The checkout's own package, also at parse time (config messages, rule sources).
 sys.path.insert(0, f"{workflow.basedir}/workflow")
 from leishsim.config_errors import config_error_message, unemptied_mappings
+from leishsim.runtime import failure_reasons
 
 
 configfile: "config/config.yaml"
@@ -82,3 +83,11 @@ rule all:
         rules.paper_values.output,
         rules.manuscript.output if HAVE_TEX else [],
     default_target: True
+
+
+# Snakemake reports each failed job in a block that ends with the name of its log; the
+# reason is in the log. Printed here, after the blocks, it is what the user reads last.
+onerror:
+    reasons = failure_reasons(log)
+    if reasons:
+        print("\nWhy the run failed (each job's log holds its traceback):", *reasons, sep="\n  ", file=sys.stderr)

@@ -5,7 +5,7 @@ import yaml
 from jsonschema import Draft202012Validator
 
 from conftest import REPO
-from leishsim.config_errors import allowed_values, config_error_message, key_path
+from leishsim.config_errors import allowed_values, config_error_message, config_file_problem, key_path
 
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
 
@@ -43,3 +43,18 @@ def test_a_bad_value_is_named_with_its_bound_and_description():
     message = config_error_message(only_error("beat", {"amplitude": 0}))
     assert message.splitlines()[0] == "config key beat.amplitude = 0: 0 is less than or equal to the minimum of 0"
     assert "allowed: number, > 0" in message and "Amplitude A of the wave" in message
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("- a\n- b\n", "holds a list, not a mapping of config keys"),
+    ("just text\n", 'holds a single value ("just text"), not a mapping of config keys'),
+    ("", "holds nothing, not a mapping"),
+    ("swimmer: {body_length: [1,\n  beat: 3\n", "line 3, column 1: not valid YAML (expected ',' or ']'"),
+])
+def test_a_config_file_that_is_no_mapping_is_named_with_its_line(tmp_path, text, expected):
+    """What Snakemake refuses before the workflow is read, in words that name no file."""
+    path = tmp_path / "mine.yaml"
+    path.write_text(text)
+    problem = config_file_problem(path)
+    assert problem.startswith(f"{path}") and expected in problem, problem
+    assert config_file_problem(REPO / "config" / "quick.yaml") is None

@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from leishsim.geometry import capped_tube, icosphere
-from leishsim.io import frame_to_meshes, meshes_to_frame, read_table, write_table
+from leishsim.io import DamagedFile, frame_to_meshes, meshes_to_frame, read_table, write_table
 
 
 def test_table_round_trip_is_deterministic_and_carries_provenance(tmp_path):
@@ -32,6 +32,19 @@ def test_reading_a_foreign_parquet_is_refused(tmp_path):
     pd.DataFrame({"x": [1]}).to_parquet(tmp_path / "foreign.parquet")
     with pytest.raises(ValueError, match="no provenance"):
         read_table(tmp_path / "foreign.parquet")
+
+
+def test_a_table_cut_short_or_emptied_is_named_as_damaged(tmp_path):
+    path = tmp_path / "table.parquet"
+    write_table(pd.DataFrame({"x": np.arange(1000.0)}), path, parameters={})
+    whole = path.read_bytes()
+    for size in (len(whole) // 2, 0):
+        path.write_bytes(whole[:size])
+        with pytest.raises(DamagedFile, match="table.parquet: damaged: not a readable parquet table") as error:
+            read_table(path)
+        assert error.value.path == path
+    with pytest.raises(FileNotFoundError):  # missing is not damaged
+        read_table(tmp_path / "missing.parquet")
 
 
 def test_mesh_round_trip():

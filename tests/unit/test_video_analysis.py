@@ -23,7 +23,8 @@ from leishsim.video.analysis import (
     tracking_tables,
     waveforms_from_table,
 )
-from leishsim.video.io import VideoError, read_video, write_avi
+from leishsim.io import DamagedFile
+from leishsim.video.io import DamagedVideo, VideoError, read_video, tiff_page_count, write_avi
 from leishsim.video.synth import CellParameters, Imaging, render_video
 from leishsim.video.track import ARCLENGTH_STEP_UM, FrameTrace, track_frame
 
@@ -53,6 +54,54 @@ def test_a_video_without_a_cell_is_not_analysed_and_says_why(tmp_path):
     write_avi(tmp_path / "noise.avi", noise, fps=200)
     with pytest.raises(TrackingFailure, match="noise.avi: the longest run of tracked frames"):
         analyse_video(tmp_path / "noise.avi", fps=200, um_per_px=0.25)
+
+
+def _cut(path, fraction):
+    data = path.read_bytes()
+    cut = path.with_name(f"cut_{fraction}_{path.name}")
+    cut.write_bytes(data[:int(len(data) * fraction)])
+    return cut
+
+
+def test_a_video_cut_short_is_refused_as_damaged_with_its_unreadable_frames(tmp_path):
+    """A copy cut to half its bytes decodes 127 of its 256 frames; analysed, it would give the
+    cell the numbers of half a video. Cut to 1 % (less than a frame of noise), it is damaged,
+    not merely short or empty."""
+    frames = np.random.default_rng(2).integers(0, 256, size=(256, 48, 64)).astype(np.uint8)
+    write_avi(tmp_path / "cell.avi", frames, fps=200)
+    assert read_video(tmp_path / "cell.avi").shape == frames.shape
+    with pytest.raises(DamagedVideo, match=r"cut_0.5_cell.avi: damaged: frames 128–256 of 256 unreadable"):
+        read_video(_cut(tmp_path / "cell.avi", 0.5), min_frames=64)
+    with pytest.raises(DamagedVideo, match=r"cut_0.01_cell.avi: damaged: frames 1–256 of 256 unreadable \(the container lists 256 frames, 0 decode\)"):
+        read_video(_cut(tmp_path / "cell.avi", 0.01), min_frames=64)
+    assert cv2.imwritemulti(str(tmp_path / "cell.tif"), list(frames))
+    assert tiff_page_count(tmp_path / "cell.tif") == 256 and len(read_video(tmp_path / "cell.tif")) == 256
+    with pytest.raises(DamagedVideo, match=r"cut_0.5_cell.tif: damaged: frames after 12\d unreadable: the file is cut"):
+        read_video(_cut(tmp_path / "cell.tif", 0.5))
+    # a damaged video is a VideoError for the video's readers, and a DamagedFile for the job runner
+    assert issubclass(DamagedVideo, VideoError) and issubclass(DamagedVideo, DamagedFile)
+
+
+def test_tiff_pages_are_counted_along_their_chain_and_a_loop_is_damage(tmp_path):
+    """A BigTIFF (8-byte offsets) of two empty directories, and a classic TIFF whose last
+    directory points back at its first."""
+    big = tmp_path / "big.tif"
+    big.write_bytes(b"II" + (43).to_bytes(2, "little") + (8).to_bytes(2, "little") + bytes(2)
+                    + (16).to_bytes(8, "little") + bytes(8) + (32).to_bytes(8, "little") + bytes(16))
+    assert tiff_page_count(big) == 2
+    path = tmp_path / "loop.tif"
+    assert cv2.imwritemulti(str(path), [np.zeros((4, 4), np.uint8)] * 2)
+    data = bytearray(path.read_bytes())
+    first = int.from_bytes(data[4:8], "little")
+    second = int.from_bytes(data[first + 2 + 12 * int.from_bytes(data[first:first + 2], "little"):][:4], "little")
+    link = second + 2 + 12 * int.from_bytes(data[second:second + 2], "little")
+    data[link:link + 4] = first.to_bytes(4, "little")
+    path.write_bytes(bytes(data))
+    with pytest.raises(DamagedVideo, match="loop.tif: damaged: its chain of pages loops back after page 2"):
+        tiff_page_count(path)
+    (tmp_path / "text.tif").write_text("not an image")
+    with pytest.raises(VideoError, match="text.tif: not a TIFF file"):
+        read_video(tmp_path / "text.tif")
 
 
 def test_a_16_bit_tiff_stack_is_read_frame_exactly(tmp_path):

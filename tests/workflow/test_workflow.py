@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import cv2
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -367,10 +368,14 @@ def _video(name):
      ["config key phase_planes.planes.puller.h = ", "every point of the grid reaches the wall", "allowed: a grid"]),
     ({"phase_planes": {"planes": {"puller": {"h": {"start": 2.0, "stop": 0.6, "points": 5}}}}},
      ["config key phase_planes.planes.puller.h = ", "the grid's stop is below its start", "allowed: stop ≥ start"]),
+    ({"phase_planes": {"planes": {"puller": {"starts": [[0.5, 2.0], [0.5, 10.0]]}}}},
+     ["config key phase_planes.planes.puller.starts = ", "1 trajectory start(s) outside the plane's grid, first [0.5, 10.0]",
+      "allowed: [θ/π, h] with θ/π in [0, 1] and h in [0.3, 3]"]),
     ({"phase_planes": {"planes": {}}}, ["bad.yaml: phase_planes.planes set to {}", "merge key by key"]),
     ({"videos": [_video("mine"), _video("mine")]},
      ["config key videos[].name = [\"mine\"]: given to more than one video", "a name of its own"]),
     ({"videos": [_video("..")]}, ["config key videos[0].name = \"..\"", "does not match"]),
+    ({"videos": [_video("-")]}, ["config key videos[0].name = \"-\"", "does not match"]),
 ])
 def test_a_bad_config_value_is_refused_before_any_job(tmp_path, overrides, expected):
     """What a job would reject, or would run silently (a start in the wall, an angle of 1.7π,
@@ -426,14 +431,92 @@ def test_a_users_own_video_is_analysed_end_to_end(quick_run):
     assert simulated["frequency_hz"] == tracked["frequency_hz"]
 
 
-def test_an_unreadable_user_video_stops_with_its_name(quick_run, tmp_path):
-    broken = quick_run / "broken.avi"
-    broken.write_bytes(b"not a video")
-    own = tmp_path / "broken.yaml"
-    own.write_text(yaml.safe_dump({"videos": [{"name": "broken", "path": str(broken), "fps": 200.0,
+def reason_read_last(run):
+    """The failed jobs' reasons at the end of a failed run's terminal output, after Snakemake's
+    report of the failed jobs; only Snakemake's closing lines may follow them."""
+    lines = run.stderr.rstrip().splitlines()
+    assert run.returncode != 0
+    start = max(i for i, line in enumerate(lines) if line.startswith("Why the run failed"))
+    assert start > max(i for i, line in enumerate(lines) if line.startswith("Error in rule"))
+    reasons = [line.strip() for line in lines[start + 1:] if line.startswith("  ")]
+    closing = lines[start + 1 + len(reasons):]
+    assert all(line.startswith(("Complete log", "Elapsed time", "WorkflowError", "At least one job"))
+               for line in closing), closing
+    return reasons
+
+
+def _not_a_video(path):
+    path.write_bytes(b"not a video")
+
+
+def _cut_in_half(path):
+    """256 frames of noise as an FFV1 AVI, the copy cut at half its bytes."""
+    from leishsim.video.io import write_avi
+
+    write_avi(path, np.random.default_rng(3).integers(0, 256, (256, 48, 64)).astype(np.uint8), fps=200)
+    path.write_bytes(path.read_bytes()[:path.stat().st_size // 2])
+
+
+@pytest.mark.parametrize("damage, expected", [
+    (_not_a_video, "VideoError: {path}: OpenCV cannot open the video"),
+    (_cut_in_half, "DamagedVideo: {path}: damaged: frames 1\\d\\d–256 of 256 unreadable"),
+])
+def test_an_unreadable_or_damaged_user_video_stops_with_its_name_read_last(quick_run, tmp_path, damage, expected):
+    """Not a plain "analysed" on the 127 frames of 256 that decode; the reason is the last
+    thing the run prints, not buried under Snakemake's report."""
+    video = tmp_path / "cell.avi"
+    damage(video)
+    own = tmp_path / "own.yaml"
+    own.write_text(yaml.safe_dump({"videos": [{"name": "cell", "path": str(video), "fps": 200.0,
                                                "um_per_px": 0.2, "condition": "x"}]}))
     run = snakemake("results/tables/user_videos.csv", "--cores", "1", "--configfile", "config/quick.yaml",
                     str(own), cwd=quick_run)
-    assert run.returncode != 0
-    log = (quick_run / "results" / "logs" / "track_video" / "user_broken.log").read_text()
-    assert "broken.avi" in log and "VideoError" in log
+    reasons = reason_read_last(run)
+    assert len(reasons) == 1 and re.fullmatch(
+        "leishsim, rule track_user_video: " + expected.format(path=re.escape(str(video))) + ".*", reasons[0]), reasons
+    assert "Traceback" not in run.stderr
+    log = (quick_run / "results" / "logs" / "track_video" / "user_cell.log").read_text()
+    assert "Traceback" in log and log.splitlines()[-1] == reasons[0]
+    assert not (quick_run / "results" / "tracking" / "user" / "cell_beat.parquet").exists()
+
+
+def test_a_damaged_intermediate_is_named_with_the_command_that_rebuilds_it(quick_run, tmp_path):
+    """A mesh cut in half: the figure that reads it fails naming the file and the command, and
+    fails again on a rerun (Snakemake does not see the damage); the command rebuilds it."""
+    root = tmp_path / "workflow"
+    shutil.copytree(quick_run, root, symlinks=True)
+    mesh, figure = "results/meshes/virtual_promastigote.parquet", "results/figures/virtual_promastigote.png"
+    (root / mesh).write_bytes((root / mesh).read_bytes()[:(root / mesh).stat().st_size // 2])
+    (root / figure).unlink()
+    command = [figure, "--cores", "1", "--configfile", "config/quick.yaml"]
+    for attempt in range(2):
+        reasons = reason_read_last(snakemake(*command, cwd=root))
+        assert reasons == [f"leishsim, rule virtual_promastigote_figure: DamagedFile: {mesh}: damaged: not a readable "
+                           "parquet table (Could not open Parquet input source: Parquet magic bytes not found in "
+                           "footer. Either the file is corrupted or this is not a parquet file.); "
+                           f"{mesh} is a workflow output, to rebuild it: rm {mesh}, then rerun the same snakemake "
+                           "command"], reasons
+    (root / mesh).unlink()
+    run = snakemake(*command, cwd=root)
+    assert run.returncode == 0, run.stderr[-4000:]
+    assert (root / figure).stat().st_size > 0
+
+
+@pytest.mark.parametrize("text, snakemakes, ours", [
+    ("- a\n- b\n", "Config file must be given as JSON or YAML with keys at top level", "holds a list"),
+    ("7\n", "Config file must be given as JSON or YAML with keys at top level", "holds a single value (7)"),
+    ("swimmer: {body_length: [1,\n  beat: 3\n", "Config file is not valid JSON or YAML",
+     "line 3, column 1: not valid YAML"),
+])
+def test_a_config_file_that_is_no_mapping_is_refused_and_named_by_the_documented_check(tmp_path, text, snakemakes,
+                                                                                       ours):
+    """Snakemake reads --configfile files before the workflow, and its message names no file
+    (README, When a run fails); the check the README gives names the file and the line."""
+    mine = tmp_path / "mine.yaml"
+    mine.write_text(text)
+    run = snakemake("-n", "--configfile", "config/quick.yaml", str(mine), cwd=REPO)
+    assert run.returncode != 0 and snakemakes in run.stdout + run.stderr and "Job stats" not in run.stdout
+    check = subprocess.run([sys.executable, "-m", "leishsim.config_errors", "config/quick.yaml", str(mine)],
+                           cwd=REPO, capture_output=True, text=True)
+    assert check.returncode == 1 and check.stdout.startswith(f"{mine}") and ours in check.stdout, check.stdout
+    assert "`python -m leishsim.config_errors config/quick.yaml mine.yaml`" in (REPO / "README.md").read_text()

@@ -4,9 +4,16 @@ Snakemake's own message for a failed ``validate`` prints the whole failing subsc
 instance, which for a misspelt top-level key is the entire schema and merged config. The
 workflow (``Snakefile``) turns the underlying :class:`jsonschema.ValidationError` into
 :func:`config_error_message` instead.
+
+A config file that is not YAML, or holds a list or a scalar, Snakemake refuses before the
+workflow is read, in a message that names no file; ``python -m leishsim.config_errors FILE...``
+names the file and the line (:func:`config_file_problem`).
 """
 
 import json
+import sys
+
+import yaml
 
 #: Schema keywords that state what a value may be, in the words of the message.
 _BOUNDS = {"minimum": "≥", "exclusiveMinimum": ">", "maximum": "≤", "exclusiveMaximum": "<",
@@ -94,3 +101,28 @@ def config_error_message(error):
         lines.append(f"{key}: {' '.join(error.schema['description'].split())}")
     lines.append("every key, with its type and default: workflow/schemas/config.schema.yaml")
     return "\n".join(lines)
+
+
+def config_file_problem(path):
+    """What makes the file at ``path`` unusable as a config file, in a line that names it
+    (and, for YAML that does not parse, the line and column), or None if it is a mapping."""
+    try:
+        with open(path, encoding="utf-8") as file:
+            content = yaml.safe_load(file)
+    except OSError as error:
+        return f"{path}: cannot be read ({error.strerror})"
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f", line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        return f"{path}{where}: not valid YAML ({getattr(error, 'problem', None) or error})"
+    if isinstance(content, dict):
+        return None
+    held = ("nothing" if content is None else "a list" if isinstance(content, list)
+            else f"a single value ({json.dumps(content, default=str)[:40]})")
+    return f"{path}: holds {held}, not a mapping of config keys"
+
+
+if __name__ == "__main__":
+    problems = [problem for problem in map(config_file_problem, sys.argv[1:]) if problem]
+    print("\n".join(problems) or f"{len(sys.argv) - 1} config file(s), each a mapping of keys")
+    sys.exit(1 if problems else 0)

@@ -23,6 +23,16 @@ from leishsim.geometry import TriangleMesh
 PROVENANCE_KEY = b"leishsim"
 
 
+class DamagedFile(ValueError):
+    """A file that exists but cannot be read back whole (cut short, overwritten, not what its
+    name says). ``path`` is the file; the message is "<path>: damaged: <problem>". The job
+    runner (:mod:`leishsim.runtime`) tells how to rebuild a damaged workflow output."""
+
+    def __init__(self, path, problem):
+        super().__init__(f"{path}: damaged: {problem}")
+        self.path = Path(path)
+
+
 def run_table_path(name, root="results"):
     """The trajectory file of the long-time run ``name``: ``<root>/trajectories/<name>.parquet``,
     or for a sweep value, named ``<sweep>/<member>``, ``<root>/sweeps/<sweep>/<member>.parquet``.
@@ -63,8 +73,18 @@ def write_table(frame, path, *, parameters, sort_by=None):
 
 
 def read_table(path):
-    """Read a parquet table written by :func:`write_table`: (DataFrame, provenance dict)."""
-    table = pq.read_table(path)
+    """Read a parquet table written by :func:`write_table`: (DataFrame, provenance dict).
+
+    Raises DamagedFile for a file that is not a whole parquet table (a cut file has no footer).
+    """
+    try:
+        table = pq.read_table(path)
+    except FileNotFoundError:
+        raise
+    except (pa.ArrowException, OSError) as error:
+        # pyarrow's message repeats the path
+        problem = str(error).replace(f" '{path}'", "")
+        raise DamagedFile(path, f"not a readable parquet table ({problem})") from None
     metadata = table.schema.metadata or {}
     if PROVENANCE_KEY not in metadata:
         raise ValueError(f"{path}: not a leishsim table (no provenance metadata)")

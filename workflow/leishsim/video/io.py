@@ -2,19 +2,31 @@
 
 Frames are 8-bit greyscale arrays (frames, height, width), read frame-exactly: every
 frame in order, none dropped or repeated, so frame k is at time k / fps.
+
+A damaged file (a copy cut short, the usual fault) is refused, not analysed on the frames
+that decode: an AVI whose container lists more frames than decode, a TIFF whose chain of
+pages points past the end of the file. Part of a beat would give a cell other numbers
+without a word, and a cut copy is mended by copying it again.
 """
 
 import os
+import struct
 from pathlib import Path
 
 import cv2
 import numpy as np
+
+from leishsim.io import DamagedFile
 
 VIDEO_SUFFIXES = (".avi", ".tif", ".tiff")
 
 
 class VideoError(ValueError):
     """A video that cannot be used: unreadable, empty, too short or of the wrong kind."""
+
+
+class DamagedVideo(VideoError, DamagedFile):
+    """A video file that is cut short or corrupt: some of its frames cannot be read."""
 
 
 def write_avi(path, frames, fps):
@@ -41,7 +53,8 @@ def read_video(path, *, min_frames=1):
     """All frames of an AVI or a TIFF stack as uint8 greyscale, shape (n, h, w).
 
     Raises VideoError naming the file if it is missing, unreadable, of another type,
-    empty, or has fewer than ``min_frames`` frames.
+    empty, or has fewer than ``min_frames`` frames, and DamagedVideo (a VideoError) if
+    some of its frames cannot be read, with their numbers (1-based).
     """
     path = Path(path)
     if path.suffix.lower() not in VIDEO_SUFFIXES:
@@ -67,6 +80,8 @@ def _read_avi(path):
     capture = cv2.VideoCapture(str(path))
     if not capture.isOpened():
         raise VideoError(f"{path}: OpenCV cannot open the video")
+    # the frame count in the AVI header (0 where a container gives none)
+    listed = int(capture.get(cv2.CAP_PROP_FRAME_COUNT))
     frames = []
     while True:
         ok, frame = capture.read()
@@ -74,14 +89,56 @@ def _read_avi(path):
             break
         frames.append(frame)
     capture.release()
+    if len(frames) < listed:
+        raise DamagedVideo(path, f"frames {len(frames) + 1}–{listed} of {listed} unreadable "
+                                 f"(the container lists {listed} frames, {len(frames)} decode)")
     return frames
 
 
 def _read_tiff(path):
+    pages = tiff_page_count(path)
     ok, frames = cv2.imreadmulti(str(path), flags=cv2.IMREAD_ANYDEPTH | cv2.IMREAD_GRAYSCALE)
     if not ok:
         raise VideoError(f"{path}: OpenCV cannot read the TIFF stack")
+    if len(frames) < pages:
+        raise DamagedVideo(path, f"frames {len(frames) + 1}–{pages} of {pages} unreadable")
     return list(frames)
+
+
+def tiff_page_count(path):
+    """The number of pages (frames) of a TIFF or BigTIFF file, by walking its chain of image
+    file directories (TIFF 6.0, section 2; BigTIFF: 8-byte offsets and counts).
+
+    Raises VideoError if the file is not a TIFF, and DamagedVideo if the chain points past
+    the end of the file or back into itself: the file was cut, so its frame count is unknown.
+    """
+    with open(path, "rb") as file:
+        size = os.fstat(file.fileno()).st_size
+        header = file.read(4)
+        order = {b"II": "<", b"MM": ">"}.get(header[:2])
+        version = struct.unpack(order + "H", header[2:4])[0] if order and len(header) == 4 else None
+        if version not in (42, 43):
+            raise VideoError(f"{path}: not a TIFF file (no TIFF header)")
+        # the formats of an offset and of a directory's entry count, and the bytes of an entry
+        offset, count, entry = ("I", "H", 12) if version == 42 else ("Q", "Q", 20)
+
+        def field(form, at):
+            if at + struct.calcsize(form) > size:
+                raise DamagedVideo(path, f"frames after {pages} unreadable: the file is cut "
+                                         f"(page {pages + 1}'s directory lies past its end, byte {size})")
+            file.seek(at)
+            return struct.unpack(order + form, file.read(struct.calcsize(form)))[0]
+
+        pages, seen = 0, set()
+        position = field(offset, 4 if version == 42 else 8)
+        while position != 0:
+            if position in seen:
+                raise DamagedVideo(path, f"its chain of pages loops back after page {pages}")
+            seen.add(position)
+            entries = field(count, position)
+            position = field(offset, position + struct.calcsize(count) + entries * entry)
+            pages += 1
+    return pages
 
 
 def _greyscale(frame):
