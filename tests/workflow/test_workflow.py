@@ -520,3 +520,13 @@ def test_a_config_file_that_is_no_mapping_is_refused_and_named_by_the_documented
                            cwd=REPO, capture_output=True, text=True)
     assert check.returncode == 1 and check.stdout.startswith(f"{mine}") and ours in check.stdout, check.stdout
     assert "`python -m leishsim.config_errors config/quick.yaml mine.yaml`" in (REPO / "README.md").read_text()
+
+
+def test_the_readmes_recovery_recipes_keep_the_users_config_and_targets():
+    """A recipe that dropped --configfile would restart a quick-config user at paper scale."""
+    readme = (REPO / "README.md").read_text()
+    section = readme.split("## When a run fails")[1].split("\n## ")[0]
+    commands = [line.strip() for line in section.splitlines() if line.strip().startswith("snakemake ")]
+    assert any("--unlock" in command for command in commands), section
+    assert all("--configfile config/quick.yaml mine.yaml" in command for command in commands), commands
+    assert all(command.endswith("-- all") for command in commands if "--unlock" not in command), commands
