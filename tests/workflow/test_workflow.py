@@ -372,6 +372,8 @@ def _video(name):
      ["config key phase_planes.planes.puller.starts = ", "1 trajectory start(s) outside the plane's grid, first [0.5, 10.0]",
       "allowed: [θ/π, h] with θ/π in [0, 1] and h in [0.3, 3]"]),
     ({"phase_planes": {"planes": {}}}, ["bad.yaml: phase_planes.planes set to {}", "merge key by key"]),
+    ({"long_time": {"movies": ["collision", "colision"]}},
+     ["config key long_time.movies = [\"colision\"]: names runs that long_time.runs does not define"]),
     ({"videos": [_video("mine"), _video("mine")]},
      ["config key videos[].name = [\"mine\"]: given to more than one video", "a name of its own"]),
     ({"videos": [_video("..")]}, ["config key videos[0].name = \"..\"", "does not match"]),

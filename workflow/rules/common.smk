@@ -150,6 +150,15 @@ LONG_TIME_RUNS = {
     for name, entry in config["long_time"]["runs"].items()
 }
 RUN_PATTERN = "|".join(LONG_TIME_RUNS)
+# the lists of run names elsewhere in long_time, each checked against long_time.runs
+_RUN_LISTS = {key: config["long_time"][key] for key in ("trajectory_figure", "pusher_figure", "alignment_figure",
+                                                          "movies")}
+_RUN_LISTS["alignment_rates.runs"] = config["long_time"]["alignment_rates"]["runs"]
+for _key, _names in _RUN_LISTS.items():
+    _unknown = [name for name in _names if name not in LONG_TIME_RUNS]
+    if _unknown:
+        raise ValueError(config_value_message(f"long_time.{_key}", _unknown,
+                                              "names runs that long_time.runs does not define", "names of long_time.runs"))
 SWEEPS = config["sweeps"]
 SWEEP_PATTERN = "|".join(SWEEPS) or "(?!)"
 SWEEP_RUNS = {
@@ -211,10 +220,7 @@ def prefix_source(wildcards):
 
 
 def long_time_specs(names):
-    """{name: run spec} of the named runs; a name long_time.runs lacks is a config error."""
-    unknown = [name for name in names if name not in LONG_TIME_RUNS]
-    if unknown:
-        raise ValueError(f"config long_time names runs that long_time.runs does not define: {unknown}")
+    """{name: run spec} of the named runs (names checked against long_time.runs above)."""
     return {name: LONG_TIME_RUNS[name] for name in names}
 
 

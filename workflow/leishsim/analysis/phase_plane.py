@@ -207,20 +207,13 @@ def clear_heights(swimmer, thetas, *, n_phases, contact_gap):
 
 def grid_problem(swimmer, plane, *, n_phases, contact_gap):
     """Why the grids of a phase-plane config entry are refused, as (key, problem, what is
-    allowed), or None: a grid whose stop is below its start, a trajectory start outside the
-    grids, or an h grid whose every point
+    allowed), or None: a grid whose stop is below its start, an h grid whose every point
     is surely masked, its highest h below :func:`clear_heights` at every θ by more than a
-    flagellum diameter (the surfaces' heights lie at most 0.007 above the mesh's)."""
+    flagellum diameter (the surfaces' heights lie at most 0.007 above the mesh's), or a
+    trajectory start outside the grids, where the field is unknown."""
     for key in ("h", "theta_over_pi"):
         if plane[key]["stop"] < plane[key]["start"]:
             return key, "the grid's stop is below its start", "stop ≥ start"
-    theta, h = plane["theta_over_pi"], plane["h"]
-    outside = [start for start in plane.get("starts", [])
-               if not (theta["start"] <= start[0] <= theta["stop"] and h["start"] <= start[1] <= h["stop"])]
-    if outside:
-        return ("starts", f"{len(outside)} trajectory start(s) outside the plane's grid, first {outside[0]}, where "
-                "the field is unknown (the trajectory would end where it starts)",
-                f"[θ/π, h] with θ/π in [{theta['start']:g}, {theta['stop']:g}] and h in [{h['start']:g}, {h['stop']:g}]")
     lowest_clear = clear_heights(swimmer, np.pi * grid_values(plane["theta_over_pi"]), n_phases=n_phases,
                                  contact_gap=contact_gap).min()
     if grid_values(plane["h"]).max() < lowest_clear - swimmer.morphology.flagellum_diameter:
@@ -228,6 +221,13 @@ def grid_problem(swimmer, plane, *, n_phases, contact_gap):
                 "θ of the plane), so the plane has no point to solve",
                 f"a grid reaching above h = {lowest_clear:.3g}, the lowest height clear of the wall at the plane's "
                 "angles")
+    theta, h = plane["theta_over_pi"], plane["h"]
+    outside = [start for start in plane["starts"]
+               if not (theta["start"] <= start[0] <= theta["stop"] and h["start"] <= start[1] <= h["stop"])]
+    if outside:
+        return ("starts", f"{len(outside)} trajectory start(s) outside the plane's grid, first {outside[0]}, where "
+                "the field is unknown (the trajectory would end where it starts)",
+                f"[θ/π, h] with θ/π in [{theta['start']:g}, {theta['stop']:g}] and h in [{h['start']:g}, {h['stop']:g}]")
     return None
 
 
