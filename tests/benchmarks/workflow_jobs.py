@@ -11,6 +11,7 @@ config/config.yaml, it runs Snakemake on
 - the near-contact study (results/tables/near_contact_convergence.csv): its job-seconds in
   all, and whether every row converged.
 
+A one-beat run compiles the kernels first, so that no timed job carries the compilation.
 The long-time runs and the plane run on one core (--cores 1, so no job shares the machine);
 the near-contact jobs, which take two threads each, on two. Each figure is printed in
 seconds and in dense-LU equivalents: the seconds over scipy.linalg.lu_factor of the paper's
@@ -36,6 +37,10 @@ from conftest import copy_workflow  # noqa: E402 (the tests' copy of the workflo
 SIZE = 984
 NEAR_WALL = {"mode": "pusher", "theta_over_pi": 0.5, "h": 0.4, "wall_force": 10000.0}
 RUNS = {"bench_near_wall_2": 2, "bench_near_wall_6": 6}
+#: a run that compiles the package's kernels into the copy's Numba cache before the timed jobs
+#: (the cache is keyed on the source files' paths, so the copy starts without one, and the
+#: first job would carry the compilation); its start differs, so it is not cut from them
+WARM_UP = {"bench_warm_up": {**NEAR_WALL, "h": 0.5, "beats": 1}}
 
 
 def snakemake(root, cores, *targets):
@@ -54,7 +59,8 @@ def main(parts, keep=None):
         root = copy_workflow(Path(keep or folder) / "workflow")
         config = yaml.safe_load((root / "config" / "config.yaml").read_text())
         runs = {name: {**NEAR_WALL, "beats": beats} for name, beats in RUNS.items()}
-        (root / "bench.yaml").write_text(yaml.safe_dump({"long_time": {"runs": runs}}))
+        (root / "bench.yaml").write_text(yaml.safe_dump({"long_time": {"runs": {**runs, **WARM_UP}}}))
+        snakemake(root, 1, *(f"results/trajectories/{name}.parquet" for name in WARM_UP))
         if "long_time" in parts:
             snakemake(root, 1, *(f"results/trajectories/{name}.parquet" for name in RUNS))
             beat = (seconds(root, "trajectories/bench_near_wall_6.tsv")
