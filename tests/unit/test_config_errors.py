@@ -50,11 +50,16 @@ def test_a_bad_value_is_named_with_its_bound_and_description():
     ("just text\n", 'holds a single value ("just text"), not a mapping of config keys'),
     ("", "holds nothing, not a mapping"),
     ("swimmer: {body_length: [1,\n  beat: 3\n", "line 3, column 1: not valid YAML (expected ',' or ']'"),
+    ("swimmer: caf\xe9\n", "not valid YAML"),
 ])
 def test_a_config_file_that_is_no_mapping_is_named_with_its_line(tmp_path, text, expected):
     """What Snakemake refuses before the workflow is read, in words that name no file."""
     path = tmp_path / "mine.yaml"
-    path.write_text(text)
+    path.write_bytes(text.encode("latin-1"))  # the last case: text that is not UTF-8
     problem = config_file_problem(path)
     assert problem.startswith(f"{path}") and expected in problem, problem
+
+
+def test_the_shipped_config_files_are_mappings():
+    assert config_file_problem(REPO / "config" / "config.yaml") is None
     assert config_file_problem(REPO / "config" / "quick.yaml") is None

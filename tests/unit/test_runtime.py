@@ -42,6 +42,14 @@ def test_a_failed_job_ends_its_log_with_the_reason_and_exits_without_a_second_tr
     assert terminal.strip() == reason and "Traceback" not in terminal
 
 
+def test_an_interrupted_job_logs_its_traceback_and_stays_interrupted(tmp_path, root_logging):
+    with pytest.raises(KeyboardInterrupt):
+        with snakemake_job(_job(tmp_path)):
+            raise KeyboardInterrupt
+    log = (tmp_path / "some_rule.log").read_text()
+    assert "KeyboardInterrupt" in log and REASON_PREFIX not in log
+
+
 def test_a_damaged_workflow_output_is_named_with_the_command_that_rebuilds_it(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     table = tmp_path / "results" / "meshes" / "cell.parquet"

@@ -72,8 +72,17 @@ def test_a_video_cut_short_is_refused_as_damaged_with_its_unreadable_frames(tmp_
     assert read_video(tmp_path / "cell.avi").shape == frames.shape
     with pytest.raises(DamagedVideo, match=r"cut_0.5_cell.avi: damaged: frames 128–256 of 256 unreadable"):
         read_video(_cut(tmp_path / "cell.avi", 0.5), min_frames=64)
-    with pytest.raises(DamagedVideo, match=r"cut_0.01_cell.avi: damaged: frames 1–256 of 256 unreadable \(the container lists 256 frames, 0 decode\)"):
+    with pytest.raises(DamagedVideo, match=r"cut_0.01_cell.avi: damaged: frames 1–256 of 256 unreadable: the file is "
+                                           r"cut \(its RIFF chunk at byte 0 runs to byte \d+, the file ends at byte \d+\)"):
         read_video(_cut(tmp_path / "cell.avi", 0.01), min_frames=64)
+    # a whole file whose frames do not all decode is refused, but not called cut
+    data = bytearray((tmp_path / "cell.avi").read_bytes())
+    data[len(data) // 2:len(data) // 2 + 20000] = bytes(20000)
+    (tmp_path / "overwritten.avi").write_bytes(bytes(data))
+    with pytest.raises(VideoError, match=r"overwritten.avi: \d+ of the 256 frames its header lists decode, though "
+                                         r"the file is whole") as error:
+        read_video(tmp_path / "overwritten.avi")
+    assert not isinstance(error.value, DamagedVideo)
     assert cv2.imwritemulti(str(tmp_path / "cell.tif"), list(frames))
     assert tiff_page_count(tmp_path / "cell.tif") == 256 and len(read_video(tmp_path / "cell.tif")) == 256
     with pytest.raises(DamagedVideo, match=r"cut_0.5_cell.tif: damaged: frames after 12\d unreadable: the file is cut"):

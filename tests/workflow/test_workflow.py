@@ -493,11 +493,11 @@ def test_a_damaged_intermediate_is_named_with_the_command_that_rebuilds_it(quick
     command = [figure, "--cores", "1", "--configfile", "config/quick.yaml"]
     for attempt in range(2):
         reasons = reason_read_last(snakemake(*command, cwd=root))
-        assert reasons == [f"leishsim, rule virtual_promastigote_figure: DamagedFile: {mesh}: damaged: not a readable "
-                           "parquet table (Could not open Parquet input source: Parquet magic bytes not found in "
-                           "footer. Either the file is corrupted or this is not a parquet file.); "
-                           f"{mesh} is a workflow output, to rebuild it: rm {mesh}, then rerun the same snakemake "
-                           "command"], reasons
+        assert len(reasons) == 1, reasons
+        assert reasons[0].startswith(f"leishsim, rule virtual_promastigote_figure: DamagedFile: {mesh}: damaged: "
+                                     "not a readable parquet table (")
+        assert reasons[0].endswith(f"; {mesh} is a workflow output, to rebuild it: rm {mesh}, then rerun the "
+                                   "same snakemake command")
     (root / mesh).unlink()
     run = snakemake(*command, cwd=root)
     assert run.returncode == 0, run.stderr[-4000:]

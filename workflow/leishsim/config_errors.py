@@ -107,7 +107,7 @@ def config_file_problem(path):
     """What makes the file at ``path`` unusable as a config file, in a line that names it
     (and, for YAML that does not parse, the line and column), or None if it is a mapping."""
     try:
-        with open(path, encoding="utf-8") as file:
+        with open(path, "rb") as file:  # bytes: PyYAML then reports text that is not UTF-8 as a YAMLError
             content = yaml.safe_load(file)
     except OSError as error:
         return f"{path}: cannot be read ({error.strerror})"
@@ -123,6 +123,9 @@ def config_file_problem(path):
 
 
 if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        print("usage: python -m leishsim.config_errors CONFIG_FILE...", file=sys.stderr)
+        sys.exit(2)
     problems = [problem for problem in map(config_file_problem, sys.argv[1:]) if problem]
     print("\n".join(problems) or f"{len(sys.argv) - 1} config file(s), each a mapping of keys")
     sys.exit(1 if problems else 0)

@@ -79,9 +79,9 @@ def read_table(path):
     """
     try:
         table = pq.read_table(path)
-    except FileNotFoundError:
-        raise
-    except (pa.ArrowException, OSError) as error:
+    except (FileNotFoundError, PermissionError, IsADirectoryError):
+        raise  # the file is not there to read, not damaged
+    except (pa.ArrowInvalid, OSError) as error:  # no footer; a corrupt page reads as an OSError
         # pyarrow's message repeats the path
         problem = str(error).replace(f" '{path}'", "")
         raise DamagedFile(path, f"not a readable parquet table ({problem})") from None

@@ -55,6 +55,9 @@ def snakemake_job(smk):
             print(reason, file=log)
             print(reason, file=sys.__stderr__)
             raise SystemExit(1) from None
+        except BaseException:  # an interrupt: logged, and left to end the job as it would
+            traceback.print_exc(file=log)
+            raise
 
 
 def failure_reason(rule, error):
@@ -62,8 +65,8 @@ def failure_reason(rule, error):
     <message>", the message on one line. A damaged file (:class:`leishsim.io.DamagedFile`)
     under :data:`RESULTS` is a workflow output, so the line adds the command that rebuilds it."""
     reason = f"{REASON_PREFIX}{rule}: {type(error).__name__}: {' '.join(str(error).split())}"
-    io = sys.modules.get("leishsim.io")  # a job that never imported it raised no DamagedFile
-    if io is not None and isinstance(error, io.DamagedFile) and _under(error.path, RESULTS):
+    result_files = sys.modules.get("leishsim.io")  # a job that never imported it raised no DamagedFile
+    if result_files is not None and isinstance(error, result_files.DamagedFile) and _under(error.path, RESULTS):
         path = os.path.relpath(error.path)
         reason += (f"; {path} is a workflow output, to rebuild it: rm {path}, then rerun the same "
                    "snakemake command")
@@ -81,12 +84,13 @@ def failure_reasons(snakemake_logs):
     Snakemake reports a failed job as an "Error in rule <rule>:" block whose "log:" line
     names the job's logs; the reason is the last line of those logs that starts with
     :data:`REASON_PREFIX`, or, for a job that died before writing one (killed, out of
-    memory), "rule <rule> failed, see <logs>".
+    memory), "rule <rule> failed, see <logs>". (The jobs of a Snakemake group are reported
+    inside the group's block and are not read; the workflow defines no groups.)
     """
     paths = [snakemake_logs] if isinstance(snakemake_logs, (str, os.PathLike)) else snakemake_logs
     text = "".join(Path(path).read_text(errors="replace") for path in paths if Path(path).is_file())
     reasons = []
-    for rule, block in re.findall(r"^Error in rule (\w+):\n((?:[ \t]+.*\n?)*)", text, re.MULTILINE):
+    for rule, block in re.findall(r"^Error in rule (\w+):\n((?:[ \t].*\n)*)", text, re.MULTILINE):
         logs = re.search(r"^\s+log: (.*?) \(check log", block, re.MULTILINE)
         logs = logs.group(1).split(", ") if logs else []
         lines = [line for log in logs if Path(log).is_file()
