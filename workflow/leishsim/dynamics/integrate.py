@@ -24,6 +24,18 @@ image shared likewise) 3.6 times Heun's in position in the bulk and 11 times in 
 force. On this problem, where the velocity depends on the state mostly through the fast
 rotation of the cell, Heun's error is the smaller one.
 
+Why not a higher-order method with fewer solves a beat: the Runge–Kutta–Munthe-Kaas methods
+of order 3 and 4 (Munthe-Kaas 1998, BIT 38, 92) at T/10, T/8 and T/5, against Heun at T/20,
+over two beats from four of the paper's starts with the force (tests/benchmarks/integrator_order.py,
+2026-12-22; errors against Heun at T/80 and T/160 extrapolated). The fourth-order method at
+T/8 (32 solves a beat against Heun's 40) is 3 to 9 times more accurate for the pushers
+coming down to the wall and about as accurate for the rolled tip-first start, but 8 times
+less accurate in the height of the base for the puller held against the wall (5.6e-4 against 7.2e-5);
+even at T/10, Heun's cost, it is 3 times less accurate there, and at T/5 (20 solves) 5 to 45
+times less accurate in that height at every start. The third-order method at T/10 (30 solves) is
+less accurate than Heun in the height, θ or the lateral position at every start. No method
+reached Heun's accuracy at every start with fewer solves.
+
 Step size (:class:`StepControl`): near the wall the velocities change over a distance
 comparable with the gap d between the swimmer's lowest point and the wall, so the step
 shrinks with it: Δt is the largest Δt_max/2^k not above clip(Δt_max · d / d_ref, Δt_min,
