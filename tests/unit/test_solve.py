@@ -6,7 +6,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from leishsim.dynamics import WallForce, instantaneous_velocity
-from leishsim.dynamics.velocity import instantaneous_solve, lab_mesh, single_use_velocity
+from leishsim.dynamics.velocity import (instantaneous_solve, lab_mesh, phase_state, release_phase_states,
+                                       single_use_velocity)
 from leishsim.geometry import capped_tube, icosphere, merge
 import leishsim.stokes.solve as solve
 from leishsim.stokes.solve import (SingleLayer, dense_factor, plus_rotated_blocks, resistance_matrix, solve_dense,
@@ -172,3 +173,17 @@ def test_a_configuration_met_once_is_solved_directly_as_a_phase_state_would():
     direct_velocity, direct_angular_velocity = single_use_velocity(cell, t, x0=x0, orientation=orientation)
     np.testing.assert_allclose(direct_velocity, velocity, atol=1e-10 * np.linalg.norm(velocity))
     np.testing.assert_allclose(direct_angular_velocity, angular_velocity, atol=1e-10 * np.linalg.norm(angular_velocity))
+
+
+def test_phase_states_are_kept_within_their_memory_budget_the_least_recently_met_forgotten(monkeypatch):
+    cell = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
+    release_phase_states()
+    first = phase_state(cell, 0.0)
+    monkeypatch.setattr("leishsim.dynamics.velocity.PHASE_STATE_BYTES", 2.5 * first.nbytes)  # room for two
+    second = phase_state(cell, 0.1)
+    assert phase_state(cell, 0.0) is first  # met again, so 0.1 is now the least recent
+    phase_state(cell, 0.2)
+    assert phase_state(cell, 0.0) is first
+    assert phase_state(cell, 0.1) is not second  # forgotten, built anew
+    np.testing.assert_array_equal(phase_state(cell, 0.1).free_space.matrix, second.free_space.matrix)
+    release_phase_states()

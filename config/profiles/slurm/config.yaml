@@ -17,8 +17,9 @@ default-resources:
   # slurm_partition: compute
   # slurm_account: my_project
 set-resources:
-  long_time_run:       # up to 160 beats of the paper's pusher run: ~30 min on one core
-    runtime: 240
+  long_time_run:       # up to 160 beats of the paper's pusher run: ~30 min on one core;
+    runtime: 240       # the step checks' runs at T/80 keep up to 160 phase states, 2.5 GB
+    mem_mb: 4000
   sweep_member:
     runtime: 120
   near_contact_configuration:  # the finest flagellum mesh: about 5 GB, 8 min on 2 cores

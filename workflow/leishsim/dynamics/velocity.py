@@ -3,7 +3,7 @@
 The solve is done in the cell frame. There the body is rigid and the flagellum's shape
 depends on the beat phase alone, so everything about the swimmer's own surface, its
 mesh, its surface velocity and its free-space single-layer operator, is a function of
-the phase (:func:`phase_state`, kept for the last few dozen phases met), and so is the
+the phase (:func:`phase_state`, kept for the phases met last, within a memory budget), and so is the
 LU factorisation of its free-space mobility system. Only the wall image changes with the
 position and orientation: each solve assembles the image part on the placed mesh and
 adds it, rotated into the cell frame
@@ -15,17 +15,20 @@ the beat period (:mod:`leishsim.dynamics.integrate`) and a phase plane evaluated
 fixed phases meet the same phases again and again, and build each of them once.
 """
 
+from collections import OrderedDict
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
 from leishsim.geometry import TriangleMesh
 from leishsim.stokes.solve import SingleLayer, dense_factor, mobility_system, solve_mobility
 
-#: phases whose state is kept: 20 steps per beat and their halves near the wall fit,
-#: at about 16 MB each for the study's cell (the free-space matrix and its factors)
-PHASE_STATES_KEPT = 48
+#: bytes of phase states kept, at most, the least recently met forgotten first. The study's
+#: cell's states are about 16 MB each (the free-space matrix and its factors), so a run at
+#: T/80 halved once near the wall (160 phases a beat) meets each of its phases again; a
+#: population cell of 120 bands (about 115 MB a state) keeps about 55. Kept by count (48),
+#: the step checks' runs at T/40 and T/80 built a state for nearly every solve.
+PHASE_STATE_BYTES = 6 * 2**30
 
 
 @dataclass(frozen=True)
@@ -44,25 +47,43 @@ class PhaseState:
     free_space: SingleLayer
     free_space_factor: tuple
 
+    @property
+    def nbytes(self):
+        """Bytes of the state's (3n)² arrays, the free-space matrix and its LU factors (what
+        else it holds grows as n, a few tenths of a per cent more for the study's cell)."""
+        return self.free_space.matrix.nbytes + sum(factor.nbytes for factor in self.free_space_factor)
+
+
+#: (swimmer, t, quadrature settings) -> PhaseState, the least recently met first
+_kept_states = OrderedDict()
+
 
 def phase_state(swimmer, t, quadrature=None):
-    """The :class:`PhaseState` of ``swimmer`` at time t, kept for the last
-    :data:`PHASE_STATES_KEPT` times asked for: a caller meets a phase again by asking for
-    the same time within the beat (a float, so exactly the same one)."""
-    return _phase_state(swimmer, float(t), None if quadrature is None else tuple(sorted(quadrature.items())))
+    """The :class:`PhaseState` of ``swimmer`` at time t, kept while the states met since
+    take less than :data:`PHASE_STATE_BYTES`: a caller meets a phase again by asking for the
+    same time within the beat (a float, so exactly the same one)."""
+    key = (swimmer, float(t), None if quadrature is None else tuple(sorted(quadrature.items())))
+    state = _kept_states.get(key)
+    if state is not None:
+        _kept_states.move_to_end(key)
+        return state
+    state = _kept_states[key] = _build_phase_state(swimmer, float(t), quadrature)
+    kept = sum(kept.nbytes for kept in _kept_states.values())
+    while kept > PHASE_STATE_BYTES and len(_kept_states) > 1:
+        _, forgotten = _kept_states.popitem(last=False)
+        kept -= forgotten.nbytes
+    return state
 
 
 def release_phase_states():
     """Forget every kept :class:`PhaseState`: a caller that will not meet these phases again
     (a refinement study moving to a finer mesh) frees their memory, and a benchmark
     times the first beat afresh."""
-    _phase_state.cache_clear()
+    _kept_states.clear()
 
 
-@lru_cache(maxsize=PHASE_STATES_KEPT)
-def _phase_state(swimmer, t, quadrature_key):
+def _build_phase_state(swimmer, t, quadrature):
     mesh = swimmer.mesh(t)
-    quadrature = None if quadrature_key is None else dict(quadrature_key)
     free_space = SingleLayer.assemble(mesh, wall=False, quadrature=quadrature)
     state = PhaseState(mesh, swimmer.surface_velocity(t), free_space,
                        dense_factor(mobility_system(free_space, np.zeros(3))))
