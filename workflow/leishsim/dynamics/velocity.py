@@ -68,10 +68,10 @@ def phase_state(swimmer, t, quadrature=None):
         _kept_states.move_to_end(key)
         return state
     state = _kept_states[key] = _build_phase_state(swimmer, float(t), quadrature)
-    kept = sum(kept.nbytes for kept in _kept_states.values())
-    while kept > PHASE_STATE_BYTES and len(_kept_states) > 1:
+    kept_bytes = sum(kept.nbytes for kept in _kept_states.values())
+    while kept_bytes > PHASE_STATE_BYTES and len(_kept_states) > 1:
         _, forgotten = _kept_states.popitem(last=False)
-        kept -= forgotten.nbytes
+        kept_bytes -= forgotten.nbytes
     return state
 
 
