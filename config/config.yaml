@@ -222,8 +222,8 @@ population_runs:
   approach: {theta_over_pi: 0.35, start_gap: 0.5, beats: 60, steps_per_beat: 20}
   mesh:
     band_length_per_bend_radius: 0.75
-    min_bend_radius_per_flagellum_radius: 1.5
-    max_bands: 120
+    min_bend_radius_per_flagellum_radius: 1.2
+    max_bands: 200
     base_gaps: [0.01, 0.02, 0.03, 0.04, 0.05]
     clearance_phases: 32
 

@@ -136,7 +136,7 @@ video:
   cells_per_job: 4  # two batches of the default condition, one uneven
 
 population_runs:
-  cells: 3  # cell_001 bends too tightly: the quick run builds a row of each kind
+  cells: 3  # cell_000 bends too tightly: the quick run builds a row of each kind
   approach: {theta_over_pi: 0.35, start_gap: 0.1, beats: 1.5, steps_per_beat: 8}
   mesh:
     band_length_per_bend_radius: 3.0

@@ -78,8 +78,15 @@ def test_a_steep_base_gets_the_smallest_base_gap_that_clears_the_body():
 
 def test_cells_outside_the_validated_range_are_refused_with_the_reason():
     tight = MeasuredCell(31.0, 2.6, 3.0, 15.0, 10.0)  # bend radius 0.057 µm, under the tube's 0.15
-    with pytest.raises(NotSimulated, match=r"bends the flagellum to a radius of 0.0571 µm, below 1.5 × its radius"):
+    with pytest.raises(NotSimulated, match=r"bends the flagellum to a radius of 0.0571 µm, below 1.2 × its radius "
+                                           r"\(0.15 µm\): the flagellum would fold through itself"):
         measured_promastigote(tight)
+    nearly = MeasuredCell(31.0, 3.5, 2.2, 15.0, 10.0)  # 0.141 µm: folds
+    unvalidated = MeasuredCell(31.0, 3.5, 2.0, 15.0, 10.0)  # 0.155 µm, 1.03 radii
+    with pytest.raises(NotSimulated, match=r"radius of 0.141 µm, .*: the flagellum would fold through itself"):
+        measured_promastigote(nearly)
+    with pytest.raises(NotSimulated, match=r"radius of 0.155 µm, below 1.2 × .*: the least the mesh is validated for"):
+        measured_promastigote(unvalidated)
     with pytest.raises(NotSimulated, match=r"would need \d+ mesh bands .* more than max_bands = 30"):
         measured_promastigote(STUDY_MEAN_CELL, MeshRule(max_bands=30))
     with pytest.raises(NotSimulated, match=r"enters the body over a beat for every base gap up to 0.1 µm"):

@@ -6,9 +6,11 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+from scipy.stats import spearmanr
 
-from leishsim.analysis.population import (NOT_SIMULATED, POPULATION_COLUMNS, StandardApproach, population_row,
-                                          population_summary, population_table)
+from leishsim.analysis.population import (NOT_SIMULATED, POPULATION_COLUMNS, StandardApproach, morphology_verdict,
+                                          population_row, population_summary, population_table)
+from leishsim.analysis.statistics import wilson_interval
 from leishsim.dynamics.velocity import lab_mesh, minimum_gap
 from leishsim.swimmer.frames import rolled_orientation
 from leishsim.swimmer.measured import MeasuredCell
@@ -88,3 +90,36 @@ def test_the_summary_counts_every_cell_once():
     assert summary["contact_fraction"] == pytest.approx(2 / 3)
     assert summary["median_time_to_contact_s"] == 1.0 and summary["largest_time_to_contact_beats"] == 15.0
     assert summary["flagellum_contacts"] == 2 and summary["tip_contacts"] == 1  # at 0 and 4 µm from the tip
+    assert (summary["contact_fraction_low"], summary["contact_fraction_high"]) == wilson_interval(2, 3)
+    assert summary["deflected_fraction"] == pytest.approx(1 / 3) and summary["undetermined_fraction"] == 0.0
+    assert summary["time_to_contact_s_q1"] == 0.75 and summary["time_to_contact_beats_q3"] == 12.5
+    assert summary["tip_contact_fraction"] == 0.5
+    assert math.isnan(summary["spearman_body_length_um_contact_theta_over_pi"])  # two contacts: too few
+
+
+def _touching_rows(body_lengths, thetas):
+    rows = []
+    for index, (body, theta) in enumerate(zip(body_lengths, thetas)):
+        row = {column: math.nan for column in POPULATION_COLUMNS}
+        row.update(cell=f"cell_{index:03d}", status="simulated", outcome="contact", time_to_contact_s=1.0 + index,
+                   time_to_contact_beats=30.0 + index, contact_part="body", body_length_um=body,
+                   amplitude_um=1.0 + 0.1 * index, wavelength_um=4.0, contact_theta_over_pi=theta)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def test_the_summary_ranks_body_length_against_the_angle_at_contact():
+    bodies = np.linspace(5.0, 17.0, 12)
+    thetas = 0.35 - 0.01 * bodies + 0.004 * np.sin(7 * bodies)  # larger bodies turned further
+    table = population_summary(_touching_rows(bodies, thetas)).set_index("quantity")
+    values = table["value"]
+    rho = values["spearman_body_length_um_contact_theta_over_pi"]
+    assert rho == pytest.approx(spearmanr(bodies, thetas).statistic) and rho < -0.9
+    assert values["spearman_body_length_um_contact_theta_over_pi_high"] < 0
+    assert values["spearman_amplitude_um_time_to_contact_s"] == pytest.approx(1.0)
+    assert math.isnan(values["spearman_wavelength_um_contact_theta_over_pi"])  # one wavelength: no ranks
+    assert table.loc["morphology_verdict", "text"] == "agrees"
+    assert population_summary(_touching_rows(bodies, thetas[::-1])).set_index("quantity").loc[
+        "morphology_verdict", "text"] == "contradicts"
+    assert [morphology_verdict(*interval) for interval in ((-0.5, -0.1), (0.1, 0.4), (-0.2, 0.3), (np.nan, np.nan))] \
+        == ["agrees", "contradicts", "undecided", "undecided"]

@@ -10,9 +10,14 @@ from scipy.integrate import quad
 from scipy.ndimage import map_coordinates
 
 from leishsim.video.io import read_video, write_avi
+from leishsim.swimmer.measured import MeasuredCell
+from leishsim.swimmer.mesh_rule import MeshRule, measured_promastigote
 from leishsim.video.population import (
+    AMPLITUDE_WAVELENGTH_LOG_CORRELATION,
+    FLAGELLUM_RADIUS_UM,
     FRAME_MARGIN_UM,
     PAPER_DISTRIBUTIONS,
+    amplitude_wavelength_log_correlation,
     draw_population,
     population_imaging,
     population_table,
@@ -201,20 +206,99 @@ def test_motion_blur_spreads_the_beating_tip():
     assert darkness[1] < 0.85 * darkness[0]
 
 
-def test_population_follows_the_paper():
-    cells = draw_population(126, seed=2019)
+@pytest.fixture(scope="module")
+def paper_population():
+    """The paper config's population: 126 cells, seed 2019."""
+    return draw_population(126, seed=2019)
+
+
+def test_population_follows_the_paper(paper_population):
+    cells = paper_population
     table = population_table(cells, [population_imaging(i) for i in range(126)])
     assert list(table["cell"][:2]) == ["cell_000", "cell_001"]
     assert (table["fps"] == 200).sum() == (table["fps"] == 400).sum() == 63
     assert np.all(table["n_frames"] / table["fps"] == 1.28)
-    for name, distribution in PAPER_DISTRIBUTIONS.items():
-        values = table[name]
-        assert values.mean() == pytest.approx(distribution.mean, rel=0.15)
-        assert values.between(distribution.low, distribution.high).all()
+    # the study's Fig. 4a; measured 2026-12-22: means within 0.6 %, SDs within 3.8 % (body length)
+    for name, law in PAPER_DISTRIBUTIONS.items():
+        assert table[name].mean() == pytest.approx(law.mean, rel=1.5e-2), name
+        assert table[name].std() == pytest.approx(law.sd, rel=8e-2), name
+    assert (table["wavelength_um"] ** 2 / (4 * math.pi ** 2 * table["amplitude_um"]) >= FLAGELLUM_RADIUS_UM).all()
     for cell in cells:
         assert 2 <= cell.swim_speed_um_s <= 10 and abs(cell.turning_rate) <= 0.5
     assert draw_population(3, seed=2019) == cells[:3]
     assert beat_parameters(cells[0])["frequency_hz"] == cells[0].frequency_hz
+
+
+def _log_normal_pair(correlation, n, seed):
+    """(A, λ) µm of n independent draws of the lognormal pair of log correlation ``correlation``."""
+    amplitude, wavelength = PAPER_DISTRIBUTIONS["amplitude_um"], PAPER_DISTRIBUTIONS["wavelength_um"]
+    rng = np.random.default_rng(seed)
+    z = rng.standard_normal((2, n))
+    z_wavelength = correlation * z[0] + math.sqrt(1.0 - correlation ** 2) * z[1]
+    return (np.exp(amplitude.log_mean + amplitude.log_sd * z[0]),
+            np.exp(wavelength.log_mean + wavelength.log_sd * z_wavelength))
+
+
+def test_the_lognormal_marginals_have_the_studys_mean_and_sd():
+    rng = np.random.default_rng(4)
+    for name, law in PAPER_DISTRIBUTIONS.items():
+        values = np.exp(law.log_mean + law.log_sd * rng.standard_normal(400_000))
+        # sampling error of 4e5 draws: 1.5e-3 of the SD for the mean
+        assert values.mean() == pytest.approx(law.mean, abs=5e-3 * law.sd), name
+        assert values.std() == pytest.approx(law.sd, rel=1e-2), name
+
+
+def test_the_amplitude_wavelength_correlation_expects_one_folded_cell_in_the_studys_126():
+    correlation = AMPLITUDE_WAVELENGTH_LOG_CORRELATION
+    n = 2_000_000
+    amplitude, wavelength = _log_normal_pair(correlation, n, seed=9)
+    folded = np.mean(wavelength ** 2 / (4 * math.pi ** 2 * amplitude) < FLAGELLUM_RADIUS_UM)
+    assert folded == pytest.approx(1 / 126, abs=4 * math.sqrt(folded / n))  # 4 binomial SDs
+    assert 0.86 < correlation < 0.87
+    # independent draws fold a fifth of the cells
+    amplitude, wavelength = _log_normal_pair(0.0, n, seed=9)
+    assert np.mean(wavelength ** 2 / (4 * math.pi ** 2 * amplitude) < FLAGELLUM_RADIUS_UM) > 0.18
+    assert amplitude_wavelength_log_correlation(1e-9) < 1.0  # a law nearly of one bend radius
+    for fraction in (0.3, 0.5, 0.9):  # more than independence folds: no positive correlation gives it
+        with pytest.raises(ValueError, match=f"no correlation of ln A and ln λ in \\[0, 1\\] puts {fraction:g}"):
+            amplitude_wavelength_log_correlation(fraction)
+
+
+def test_the_conditioned_law_keeps_the_studys_amplitude_and_wavelength():
+    """The law given ρ ≥ r, in closed form: with X = ln A and W = ln(ρ/r) jointly normal,
+    E[e^(nX) | W ≥ 0] = e^(nμ_X + n²σ_X²/2) Φ((μ_W + n Cov(X, W))/σ_W) / Φ(μ_W/σ_W) (the
+    exponential tilt of a normal), and the same for ln λ; the module docstring quotes
+    A = 1.765 ± 0.872 and λ = 4.215 ± 1.000 µm."""
+    from scipy.special import ndtr
+
+    c = AMPLITUDE_WAVELENGTH_LOG_CORRELATION
+    a, w = PAPER_DISTRIBUTIONS["amplitude_um"], PAPER_DISTRIBUTIONS["wavelength_um"]
+    mean_w = 2 * w.log_mean - a.log_mean - math.log(4 * math.pi ** 2 * FLAGELLUM_RADIUS_UM)
+    sd_w = math.sqrt(4 * w.log_sd ** 2 + a.log_sd ** 2 - 4 * c * w.log_sd * a.log_sd)
+    covariances = {"amplitude_um": c * 2 * w.log_sd * a.log_sd - a.log_sd ** 2,
+                   "wavelength_um": 2 * w.log_sd ** 2 - c * w.log_sd * a.log_sd}
+
+    def moment(law, covariance, n):
+        return (math.exp(n * law.log_mean + 0.5 * n * n * law.log_sd ** 2)
+                * ndtr((mean_w + n * covariance) / sd_w) / ndtr(mean_w / sd_w))
+
+    quoted = {"amplitude_um": (1.765, 0.872), "wavelength_um": (4.215, 1.000)}
+    for name, law in (("amplitude_um", a), ("wavelength_um", w)):
+        mean = moment(law, covariances[name], 1)
+        sd = math.sqrt(moment(law, covariances[name], 2) - mean ** 2)
+        assert (round(mean, 3), round(sd, 3)) == quoted[name]
+        # the study's mean ± SD: measured 0.3 % (A's mean) and 0.6 % (A's SD) off at most
+        assert mean == pytest.approx(law.mean, rel=6e-3) and sd == pytest.approx(law.sd, rel=1.2e-2)
+
+
+def test_every_flagellum_of_the_paper_sample_clears_its_body(paper_population):
+    """The module docstring's argument, on the paper's 32 simulated cells: a base gap of the
+    mesh rule's keeps every flagellum vertex out of the body over a beat, at any bend."""
+    rule = MeshRule(band_length_per_bend_radius=8.0, min_bend_radius_per_flagellum_radius=1.0, max_bands=10 ** 6,
+                    min_bands=6, body_subdivisions=1)
+    for cell in paper_population[:32]:
+        swimmer = measured_promastigote(MeasuredCell(**beat_parameters(cell)), rule)
+        assert swimmer.morphology.flagellum_base_gap <= 0.03
 
 
 def test_ffv1_round_trip_is_lossless(video, tmp_path):

@@ -139,10 +139,10 @@ def test_population_table_has_a_row_per_sampled_cell_with_its_outcome_or_reason(
 
     table = pd.read_csv(quick_run / "results/tables/population_behaviour.csv").set_index("cell")
     assert list(table.index) == ["cell_000", "cell_001", "cell_002"]  # population_runs.cells of quick.yaml
-    refused = table.loc["cell_001"]
+    refused = table.loc["cell_000"]  # drawn at 1.04 flagellum radii
     assert refused["status"].startswith("not simulated: the beat bends the flagellum")
     assert refused["bend_radius_um"] < 0.225  # 1.5 radii of the 0.3 µm flagellum
-    simulated = table.drop(index="cell_001")
+    simulated = table.drop(index="cell_000")
     assert (simulated["status"] == "simulated").all() and simulated["outcome"].isin(OUTCOMES).all()
     for cell, row in simulated.iterrows():
         tracked = read_table(quick_run / f"results/tracking/default/{cell}_beat.parquet")[0].iloc[0]
@@ -153,6 +153,9 @@ def test_population_table_has_a_row_per_sampled_cell_with_its_outcome_or_reason(
         assert provenance["parameters"]["measured"]["cell"] == cell and len(trajectory) > 2
     summary = pd.read_csv(quick_run / "results/tables/population_summary.csv").set_index("quantity")["value"]
     assert summary["cells"] == 3 and summary["simulated"] == 2 and summary["not_simulated_bend_too_tight"] == 1
+    fractions = [summary[f"{outcome.replace(' ', '_')}_fraction"] for outcome in OUTCOMES]
+    assert sum(fractions) == pytest.approx(1.0)
+    assert summary["contact_fraction_low"] <= summary["contact_fraction"] <= summary["contact_fraction_high"]
 
 
 def test_without_tex_all_builds_everything_but_the_pdf(quick_run, tmp_path):
@@ -532,3 +535,20 @@ def test_the_readmes_recovery_recipes_keep_the_users_config_and_targets():
     assert any("--unlock" in command for command in commands), section
     assert all("--configfile config/quick.yaml mine.yaml" in command for command in commands), commands
     assert all(command.endswith("-- all") for command in commands if "--unlock" not in command), commands
+
+
+def test_the_readmes_cluster_command_plans_one_job_per_cell_of_the_whole_population():
+    """README "Each tracked cell as itself": every cell of the paper's population through the
+    SLURM profile, one population_cell job each (a dry run: no cluster needed)."""
+    readme = (REPO / "README.md").read_text()
+    section = readme.split("## Each tracked cell as itself")[1].split("\n## ")[0]
+    command = re.search(r"```bash\n(snakemake --profile config/profiles/slurm .*?)\n```", section, re.DOTALL)
+    assert command, section
+    arguments = command.group(1).replace("\\\n", " ").split()[1:]
+    assert "--configfile" in arguments and "config/population_all.yaml" in arguments, arguments
+    run = snakemake(*arguments, "-n", cwd=REPO)
+    assert run.returncode == 0, run.stderr[-4000:]
+    cells = re.findall(r"^rule population_cell:\n(?:    .*\n)*?    wildcards: source=(\w+), cell=(\w+)$", run.stdout,
+                       re.MULTILINE)
+    population = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["video"]["population"]
+    assert sorted(cells) == [("default", f"cell_{k:03d}") for k in range(population)]

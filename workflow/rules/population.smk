@@ -53,6 +53,7 @@ rule population_behaviour_table:
 rule population_behaviour_figure:
     input:
         table=rules.population_behaviour_table.output.table,
+        summary=rules.population_behaviour_table.output.summary,
         sources=script_sources("population_behaviour_figure.py"),
     output:
         report(

@@ -466,8 +466,9 @@ properties:
     properties:
       cells:
         description: >
-          How many cells of the default-condition population, from cell_000 on (the cells are
-          independent draws, so the first n are a simple random sample); at most video.population.
+          How many cells of the default-condition population, from cell_000 on (their shapes are
+          the first points of a scrambled Sobol sequence, so the first n follow the population's
+          law closely at any n); at most video.population.
         type: integer
         minimum: 0
       approach:

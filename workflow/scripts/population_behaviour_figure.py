@@ -1,4 +1,5 @@
-"""Figure: each tracked cell's outcome and time to contact against body length and amplitude."""
+"""Figure: each tracked cell's outcome and time to contact against body length and amplitude, the
+outcome fractions and rank correlations with their intervals."""
 
 import pandas as pd
 
@@ -9,5 +10,6 @@ from leishsim.video.population import PAPER_DISTRIBUTIONS
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
     table = pd.read_csv(snakemake.input.table, keep_default_na=False, na_values=[""])
+    summary = pd.read_csv(snakemake.input.summary).set_index("quantity")["value"]
     study_mean_cell = MeasuredCell(**{name: distribution.mean for name, distribution in PAPER_DISTRIBUTIONS.items()})
-    plot_population(table, study_mean_cell).savefig(snakemake.output[0])
+    plot_population(table, summary, study_mean_cell).savefig(snakemake.output[0])

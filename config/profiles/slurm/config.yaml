@@ -25,6 +25,6 @@ set-resources:
   near_contact_configuration:  # the finest flagellum mesh: about 5 GB, 8 min on 2 cores
     mem_mb: 8000
     runtime: 60
-  population_cell:     # a measured cell's own mesh, up to 120 bands: up to about 6 GB
-    mem_mb: 8000
-    runtime: 60
+  population_cell:     # a measured cell's own mesh, up to 200 bands: 20 phase states of
+    mem_mb: 10000      # 0.3 GB and the wall image, up to about 8 GB; 30 min on one core
+    runtime: 120

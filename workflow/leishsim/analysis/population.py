@@ -28,6 +28,7 @@ import pandas as pd
 
 from leishsim.analysis.long_time import OUTCOMES, configuration_path, run_summary
 from leishsim.analysis.run_spec import RunSpec
+from leishsim.analysis.statistics import spearman_interval, wilson_interval
 from leishsim.analysis.runs import simulate_run
 from leishsim.dynamics.velocity import lab_mesh, minimum_gap
 from leishsim.swimmer.frames import rolled_orientation
@@ -146,29 +147,76 @@ NOT_SIMULATED_REASONS = (("not_analysed", "not simulated: not analysed"),
                          ("bad_parameters", "not simulated: measured parameters"))
 
 
-def population_summary(table):
+#: the measured parameters whose rank correlation with the contact is given, and the contact's
+#: quantities they are ranked against (:func:`population_summary`)
+CORRELATED_PARAMETERS = ("body_length_um", "amplitude_um", "wavelength_um")
+CONTACT_QUANTITIES = ("contact_theta_over_pi", "time_to_contact_s")
+#: the verdicts on the study's claim that larger bodies turn more toward the wall before contact
+MORPHOLOGY_VERDICTS = ("agrees", "contradicts", "undecided")
+
+
+def morphology_verdict(low, high):
+    """The population's verdict on the study's single-cell claim (its Appendix C) that a larger
+    body turns more toward the wall before contact, from the 95 % interval (low, high) of
+    Spearman's ρ of body length against θ at contact: a turn toward the wall lowers θ, so
+    "agrees" where the interval lies below 0, "contradicts" above, else (a NaN interval
+    included) "undecided"."""
+    if high < 0.0:
+        return "agrees"
+    if low > 0.0:
+        return "contradicts"
+    return "undecided"
+
+
+def population_summary(table, *, confidence=0.95, seed=0):
     """Summary numbers of a population table: a frame of (quantity, value).
 
     Counts: cells, simulated, each outcome (:func:`outcome_counts`) and each reason of
-    :data:`NOT_SIMULATED_REASONS` (``not_simulated_<key>``); the fraction of simulated cells
-    that touch; over the cells that touch, the median, least and largest time to contact
-    (s and beats) and the median θ/π at contact; how many touch with the flagellum, and how
-    many of those within :data:`TIP_CONTACT_UM` of its tip (``tip_contact_um``).
+    :data:`NOT_SIMULATED_REASONS` (``not_simulated_<key>``). Over the simulated cells, the
+    fraction of each outcome (``<outcome>_fraction``) with its Wilson interval
+    (``…_low``, ``…_high``; :func:`~leishsim.analysis.statistics.wilson_interval`). Over the
+    cells that touch: the time to contact in s and beats, its median, quartiles (``…_q1``,
+    ``…_q3``), least and largest; the median θ/π at contact; how many touch with the
+    flagellum, and how many of those within :data:`TIP_CONTACT_UM` of its tip
+    (``tip_contacts``; ``tip_contact_fraction`` of all contacts, with its interval); and
+    Spearman's ρ of each of :data:`CORRELATED_PARAMETERS` against each of
+    :data:`CONTACT_QUANTITIES` (``spearman_<parameter>_<quantity>``) with its bootstrap
+    interval (:func:`~leishsim.analysis.statistics.spearman_interval`, the seed's
+    resamples). Intervals at ``confidence``; NaN where the cells are too few. The row
+    ``morphology_verdict`` has no value and the text of :func:`morphology_verdict` of body
+    length against θ at contact (column ``text``, empty in the other rows).
     """
     simulated = table[table["status"] == "simulated"]
     touching = simulated[simulated["outcome"] == "contact"]
     values = {"cells": len(table), "simulated": len(simulated)}
-    values.update({outcome.replace(" ", "_"): count for outcome, count in outcome_counts(table).items()})
+    counts = outcome_counts(table)
+    values.update({outcome.replace(" ", "_"): count for outcome, count in counts.items()})
     for key, start in NOT_SIMULATED_REASONS:
         values[f"not_simulated_{key}"] = int(table["status"].str.startswith(start).sum())
-    values["contact_fraction"] = len(touching) / len(simulated) if len(simulated) else np.nan
+    for outcome in OUTCOMES:
+        name = f"{outcome.replace(' ', '_')}_fraction"
+        values[name] = counts[outcome] / len(simulated) if len(simulated) else np.nan
+        values[f"{name}_low"], values[f"{name}_high"] = wilson_interval(counts[outcome], len(simulated), confidence)
     for column in ("time_to_contact_s", "time_to_contact_beats"):
         times = touching[column]
-        values.update({f"median_{column}": times.median(), f"least_{column}": times.min(),
+        values.update({f"median_{column}": times.median(), f"{column}_q1": times.quantile(0.25),
+                       f"{column}_q3": times.quantile(0.75), f"least_{column}": times.min(),
                        f"largest_{column}": times.max()})
     values["median_contact_theta_over_pi"] = touching["contact_theta_over_pi"].median()
     flagellum = touching[touching["contact_part"] == "flagellum"]
     values["flagellum_contacts"] = len(flagellum)
     values["tip_contacts"] = int((flagellum["contact_distance_from_tip_um"] <= TIP_CONTACT_UM).sum())
     values["tip_contact_um"] = TIP_CONTACT_UM
-    return pd.DataFrame({"quantity": list(values), "value": [float(value) for value in values.values()]})
+    values["tip_contact_fraction"] = values["tip_contacts"] / len(touching) if len(touching) else np.nan
+    values["tip_contact_fraction_low"], values["tip_contact_fraction_high"] = wilson_interval(
+        values["tip_contacts"], len(touching), confidence)
+    for parameter in CORRELATED_PARAMETERS:
+        for quantity in CONTACT_QUANTITIES:
+            name = f"spearman_{parameter}_{quantity}"
+            values[name], values[f"{name}_low"], values[f"{name}_high"] = spearman_interval(
+                touching[parameter], touching[quantity], confidence=confidence, seed=seed)
+    claim = "spearman_body_length_um_contact_theta_over_pi"
+    verdict = morphology_verdict(values[f"{claim}_low"], values[f"{claim}_high"])
+    return pd.DataFrame({"quantity": [*values, "morphology_verdict"],
+                         "value": [float(value) for value in values.values()] + [np.nan],
+                         "text": [""] * len(values) + [verdict]})

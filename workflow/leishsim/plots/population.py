@@ -1,5 +1,6 @@
 """The population's boundary behaviour: each cell's outcome and time to contact against its
-body length and beat amplitude, the study's mean cell marked."""
+body length and beat amplitude, the study's mean cell marked; the outcome fractions and the
+rank correlations with their 95 % intervals."""
 
 import matplotlib
 
@@ -7,23 +8,28 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from leishsim.analysis.population import NOT_SIMULATED  # noqa: E402
+from leishsim.analysis.long_time import OUTCOMES  # noqa: E402
+from leishsim.analysis.population import (CONTACT_QUANTITIES, CORRELATED_PARAMETERS,  # noqa: E402
+                                          NOT_SIMULATED)
 
 #: marker of each outcome (contact is coloured by its time to contact)
 OUTCOME_MARKERS = {"contact": "o", "deflected": "^", "stable near wall": "s", "undetermined": "D",
                    NOT_SIMULATED: "x"}
 
 
-def plot_population(table, mean_cell):
-    """Two panels from a population table (:mod:`leishsim.analysis.population`).
+def plot_population(table, summary, mean_cell):
+    """Four panels from a population table and its summary (:mod:`leishsim.analysis.population`:
+    :func:`~leishsim.analysis.population.population_summary`, a Series of value by quantity).
 
     (a) every sampled cell at its measured (body length, amplitude), marked by outcome,
     the touching cells coloured by their time to contact, the cells not simulated in grey;
     (b) time to contact against amplitude, coloured by body length. ``mean_cell``: the
     study's mean cell (a :class:`~leishsim.swimmer.measured.MeasuredCell`), a star in (a)
-    and its amplitude in (b).
+    and its amplitude in (b). (c) the fraction of the simulated cells of each outcome and
+    of the contacts at the tip, (d) Spearman's ρ of body length, amplitude and wavelength
+    against θ at contact and the time to contact, each with its 95 % interval.
     """
-    figure, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.8))
+    figure, ((left, right), (fractions, correlations)) = plt.subplots(2, 2, figsize=(9.0, 7.4))
     touching = table[table["outcome"] == "contact"]
     times = touching["time_to_contact_s"]
     norm = matplotlib.colors.Normalize(*(np.nanmin(times), np.nanmax(times)) if len(touching) else (0.0, 1.0))
@@ -55,5 +61,45 @@ def plot_population(table, mean_cell):
     right.set_ylabel("time to contact (s)")
     right.legend(fontsize=7, loc="best")
     right.set_title("(b) time to contact", fontsize=9)
+    _plot_fractions(fractions, summary)
+    _plot_correlations(correlations, summary)
     figure.tight_layout()
     return figure
+
+
+def _interval_bars(axes, values, lows, highs, labels, *, horizontal):
+    """Points at ``values`` with bars from ``lows`` to ``highs`` (NaN: not drawn), one per label."""
+    values, lows, highs = (np.asarray(v, dtype=float) for v in (values, lows, highs))
+    positions = np.arange(len(labels))
+    errors = np.nan_to_num(np.vstack([values - lows, highs - values]))
+    if horizontal:
+        axes.errorbar(values, positions, xerr=errors, fmt="o", color="C0", capsize=3)
+        axes.set_yticks(positions, labels, fontsize=7)
+        axes.invert_yaxis()
+    else:
+        axes.errorbar(positions, values, yerr=errors, fmt="o", color="C0", capsize=3)
+        axes.set_xticks(positions, labels, fontsize=7)
+
+
+def _plot_fractions(axes, summary):
+    names = [*(f"{outcome.replace(' ', '_')}_fraction" for outcome in OUTCOMES), "tip_contact_fraction"]
+    labels = [*(outcome.replace(" ", "\n") for outcome in OUTCOMES), "tip contacts\n(of contacts)"]
+    _interval_bars(axes, [summary[name] for name in names], [summary[f"{name}_low"] for name in names],
+                   [summary[f"{name}_high"] for name in names], labels, horizontal=False)
+    axes.set_ylim(0.0, 1.0)
+    axes.set_ylabel("fraction (95 % Wilson interval)")
+    axes.set_title(f"(c) outcomes of the {int(summary['simulated'])} simulated cells", fontsize=9)
+
+
+def _plot_correlations(axes, summary):
+    names = [f"spearman_{parameter}_{quantity}" for parameter in CORRELATED_PARAMETERS
+             for quantity in CONTACT_QUANTITIES]
+    labels = [f"{parameter.rsplit('_', 1)[0].replace('_', ' ')} / "
+              f"{'θ at contact' if quantity == 'contact_theta_over_pi' else 'time to contact'}"
+              for parameter in CORRELATED_PARAMETERS for quantity in CONTACT_QUANTITIES]
+    _interval_bars(axes, [summary[name] for name in names], [summary[f"{name}_low"] for name in names],
+                   [summary[f"{name}_high"] for name in names], labels, horizontal=True)
+    axes.axvline(0.0, color="0.5", lw=0.8)
+    axes.set_xlim(-1.0, 1.0)
+    axes.set_xlabel("Spearman's ρ over the contacts (95 % interval)")
+    axes.set_title("(d) what the contact depends on", fontsize=9)

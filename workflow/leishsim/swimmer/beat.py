@@ -70,6 +70,13 @@ class Beat:
         return 2.0 * math.pi / self.wavelength
 
     @property
+    def bend_radius(self):
+        """ρ = 1/(A k²), the radius of the tightest bend of the wave (at its crests), in the
+        beat's length unit: the curvature of x2 = A sin(kξ + φ) is A k² where x2'' peaks
+        and its slope vanishes."""
+        return 1.0 / (self.amplitude * self.wavenumber ** 2)
+
+    @property
     def phase_rate(self):
         """dφ/dt: +2πf for the puller, −2πf for the pusher."""
         sign = 1.0 if self.mode == "puller" else -1.0

@@ -78,7 +78,7 @@ class MeasuredCell:
     @property
     def bend_radius_um(self):
         """ρ = 1/(A k²), the beat's tightest bend (at its crests), µm."""
-        return 1.0 / (self.amplitude_um * (2.0 * math.pi / self.wavelength_um) ** 2)
+        return self.beat().bend_radius * LENGTH_UNIT_UM
 
     def beat(self):
         """The measured beat in the simulation's units (a puller: the wave runs tip to base)."""

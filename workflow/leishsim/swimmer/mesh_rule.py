@@ -12,14 +12,17 @@ has ρ = 0.25 µm, under twice the flagellum's radius. So
   vertex outside the body over a beat (a steep beat leaves the base close to the
   anterior pole);
 - a cell is not simulated, with the reason (:class:`NotSimulated`), where ρ is below
-  ``min_bend_radius_per_flagellum_radius`` flagellum radii (the tube's inner side
-  folds), where no base gap clears the body, or where the mesh would need more than
-  ``max_bands`` bands.
+  ``min_bend_radius_per_flagellum_radius`` flagellum radii (below one radius the flagellum
+  would fold through itself; close above it the tube's inner sides, 2(ρ − r) apart across a
+  crest, are not resolved), where no base gap clears the body, or where the mesh would need
+  more than ``max_bands`` bands.
 
-The rule's defaults come from the convergence of the free-space swimming speed with the
-bands (``tests/benchmarks/measured_mesh.py``, quoted in the README's population section):
-at the limit ρ = 1.5 flagellum radii a band of 0.75 ρ is within 1 % of a mesh with four
-times the bands.
+The rule's defaults come from the convergence of the free-space swimming speed and of a
+beat-averaged near-wall rate with the bands (``tests/benchmarks/measured_mesh.py``, quoted
+in the README's population section): at ρ = 1.2 flagellum radii a band of 0.75 ρ is within
+1 % of a mesh with four times the bands, while at 1.1 radii the bands do not converge
+(the error grows from 242 to 484 bands). A slow swimmer of short wavelength near the limit
+(ρ = 1.21 radii, λ = 2.6 µm) is 3.5 % off at 0.75 ρ and 0.4 % at half that band.
 """
 
 import math
@@ -41,9 +44,9 @@ class MeshRule:
     """
 
     band_length_per_bend_radius: float = 0.75
-    min_bend_radius_per_flagellum_radius: float = 1.5
+    min_bend_radius_per_flagellum_radius: float = 1.2
     min_bands: int = 25
-    max_bands: int = 120
+    max_bands: int = 200
     base_gaps: tuple = (0.01, 0.02, 0.03, 0.04, 0.05)
     clearance_phases: int = 32
     points_per_band: int = 6
@@ -67,9 +70,11 @@ class MeshRule:
         NotSimulated."""
         radius_um = cell.flagellum_width_um / 2.0
         if cell.bend_radius_um < self.min_bend_radius_per_flagellum_radius * radius_um:
+            why = ("the flagellum would fold through itself" if cell.bend_radius_um < radius_um
+                   else "the least the mesh is validated for")
             raise NotSimulated(f"the beat bends the flagellum to a radius of {cell.bend_radius_um:.3g} µm, "
                                f"below {self.min_bend_radius_per_flagellum_radius:g} × its radius "
-                               f"({radius_um:g} µm)")
+                               f"({radius_um:g} µm): {why}")
         bands = max(self.min_bands, math.ceil(cell.flagellum_length_um
                                               / (self.band_length_per_bend_radius * cell.bend_radius_um)))
         if bands > self.max_bands:
