@@ -542,7 +542,7 @@ def test_the_readmes_cluster_command_plans_one_job_per_cell_of_the_whole_populat
     SLURM profile, one population_cell job each (a dry run: no cluster needed)."""
     readme = (REPO / "README.md").read_text()
     section = readme.split("## Each tracked cell as itself")[1].split("\n## ")[0]
-    command = re.search(r"```bash\n(snakemake --profile config/profiles/slurm .*?)\n```", section, re.DOTALL)
+    command = re.search(r"```bash\n\s*(snakemake --profile config/profiles/slurm .*?)\n\s*```", section, re.DOTALL)
     assert command, section
     arguments = command.group(1).replace("\\\n", " ").split()[1:]
     assert "--configfile" in arguments and "config/population_all.yaml" in arguments, arguments
