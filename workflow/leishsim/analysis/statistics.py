@@ -10,7 +10,6 @@ import warnings
 
 import numpy as np
 from scipy.special import ndtri
-from scipy.stats import bootstrap, rankdata
 
 #: the fewest pairs a rank correlation is given for (with fewer, NaN)
 MIN_CORRELATION_PAIRS = 4
@@ -52,10 +51,12 @@ def spearman_interval(x, y, *, confidence=0.95, resamples=4000, seed=0):
     if len(x) < MIN_CORRELATION_PAIRS or np.ptp(x) == 0 or np.ptp(y) == 0:
         return math.nan, math.nan, math.nan
 
+    from scipy.stats import bootstrap  # here: a job that only simulates a cell imports this module
+
     with warnings.catch_warnings():
-        # resamples that repeat few pairs make BCa's jackknife warn; a NaN interval is handled below
+        # resamples that repeat few pairs make BCa warn (DegenerateDataWarning, a RuntimeWarning);
+        # a NaN interval is handled below
         warnings.simplefilter("ignore", RuntimeWarning)
-        warnings.filterwarnings("ignore", message=".*degenerate.*")
         result = bootstrap((x, y), rank_correlation, paired=True, vectorized=True, n_resamples=resamples,
                            confidence_level=confidence, method="BCa", rng=np.random.default_rng(seed))
         low, high = result.confidence_interval
@@ -69,6 +70,8 @@ def rank_correlation(x, y, axis=-1):
     """Spearman's ρ_s of x and y (arrays, the samples along ``axis``): Pearson's correlation of
     their ranks, ties given their mean rank (as scipy.stats.spearmanr); NaN where a sample
     is constant."""
+    from scipy.stats import rankdata
+
     x_ranks, y_ranks = rankdata(x, axis=axis), rankdata(y, axis=axis)
     x_ranks = x_ranks - x_ranks.mean(axis=axis, keepdims=True)
     y_ranks = y_ranks - y_ranks.mean(axis=axis, keepdims=True)
