@@ -222,6 +222,8 @@ population_runs:
   approach: {theta_over_pi: 0.35, start_gap: 0.5, beats: 60, steps_per_beat: 20}
   mesh:
     band_length_per_bend_radius: 0.75
+    swimming_speed_tolerance: 0.004  # the mesh within about 1 % of the converged swimming speed
+    speed_phases: 8
     min_bend_radius_per_flagellum_radius: 1.2
     max_bands: 200
     base_gaps: [0.01, 0.02, 0.03, 0.04, 0.05]

@@ -140,6 +140,7 @@ population_runs:
   approach: {theta_over_pi: 0.35, start_gap: 0.1, beats: 1.5, steps_per_beat: 8}
   mesh:
     band_length_per_bend_radius: 3.0
+    swimming_speed_tolerance: null  # coarse bands, unchecked
     min_bend_radius_per_flagellum_radius: 1.5
     max_bands: 40
     base_gaps: [0.01, 0.02, 0.03, 0.04, 0.05]

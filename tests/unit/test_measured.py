@@ -1,13 +1,15 @@
 """From a measured cell to its own virtual promastigote: units, the mesh rule and its refusals."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from leishsim.swimmer.beat import Beat
 from leishsim.swimmer.measured import MeasuredCell, NotSimulated, standard_error_column
-from leishsim.swimmer.mesh_rule import MeshRule, body_clearance, measured_promastigote
+from leishsim.dynamics.velocity import free_space_swimming_speed
+from leishsim.swimmer.mesh_rule import BAND_REFINEMENT, MeshRule, body_clearance, measured_promastigote
 from leishsim.swimmer.promastigote import VirtualPromastigote
 from leishsim.video.population import PAPER_DISTRIBUTIONS
 
@@ -17,10 +19,14 @@ STUDY_CELL = MeasuredCell(frequency_hz=28.0, wavelength_um=13.0, amplitude_um=1.
 
 #: the mean cell of the study's Fig. 4a (N = 126 tracked cells)
 STUDY_MEAN_CELL = MeasuredCell(**{name: distribution.mean for name, distribution in PAPER_DISTRIBUTIONS.items()})
+#: the rule's geometry without its speed check (which the tests of the check exercise)
+UNCHECKED = MeshRule(swimming_speed_tolerance=None)
 
 
 def test_the_study_cell_measured_in_micrometres_is_the_papers_virtual_promastigote():
-    # its bend radius (2.4 µm) asks for fewer bands than the study's 25 and its base clears the body
+    # its bend radius (2.4 µm) asks for fewer bands than the study's 25, its base clears the body, and
+    # its swimming speed on 32 bands is within 0.01 % of that on 25 (measured 2026-12-23), so the
+    # speed check keeps the study's mesh
     assert measured_promastigote(STUDY_CELL) == VirtualPromastigote()
 
 
@@ -53,7 +59,7 @@ def test_a_bad_measurement_is_refused_by_name():
 
 
 def test_the_bands_keep_a_fixed_fraction_of_the_tightest_bend():
-    rule = MeshRule()
+    rule = UNCHECKED
     cell = STUDY_MEAN_CELL  # bend radius 0.254 µm, flagellum 14.9 µm
     assert rule.bands(cell) == math.ceil(14.9 / (0.75 * cell.bend_radius_um))
     swimmer = measured_promastigote(cell, rule)
@@ -65,7 +71,7 @@ def test_the_bands_keep_a_fixed_fraction_of_the_tightest_bend():
 def test_a_steep_base_gets_the_smallest_base_gap_that_clears_the_body():
     # the study's mean beat leaves the base at up to 69° from the axis: at the study's base gap
     # of 0.1 µm its tube enters the body's anterior pole
-    rule = MeshRule()
+    rule = UNCHECKED
     swimmer = measured_promastigote(STUDY_MEAN_CELL, rule)
     gap = swimmer.morphology.flagellum_base_gap
     assert gap > rule.base_gaps[0]
@@ -91,3 +97,40 @@ def test_cells_outside_the_validated_range_are_refused_with_the_reason():
         measured_promastigote(STUDY_MEAN_CELL, MeshRule(max_bands=30))
     with pytest.raises(NotSimulated, match=r"enters the body over a beat for every base gap up to 0.1 µm"):
         measured_promastigote(STUDY_MEAN_CELL, MeshRule(base_gaps=(0.0, 0.01)))
+
+
+#: a coarse start for the speed check: the study's mean cell on 15 bands, its body of 80 triangles
+COARSE_START = MeshRule(band_length_per_bend_radius=4.0, min_bands=6, body_subdivisions=1, speed_phases=4,
+                        max_bands=10 ** 6)
+
+
+def _refinement_chain(first, last):
+    bands = [first]
+    while bands[-1] < last:
+        bands.append(math.ceil(BAND_REFINEMENT * bands[-1]))
+    return bands
+
+
+def test_the_speed_check_refines_the_bands_until_the_swimming_speed_has_converged():
+    swimmer = measured_promastigote(STUDY_MEAN_CELL, COARSE_START)
+    chosen = swimmer.morphology.flagellum_bands
+    chain = _refinement_chain(COARSE_START.bands(STUDY_MEAN_CELL), chosen)
+    assert chain[-1] == chosen and len(chain) > 1  # 15 bands of 1 µm are refined at least once
+
+    def speed(bands):
+        return free_space_swimming_speed(measured_promastigote(
+            STUDY_MEAN_CELL, replace(COARSE_START, min_bands=bands, swimming_speed_tolerance=None)), 4)
+
+    speeds = {bands: speed(bands) for bands in [*chain, math.ceil(BAND_REFINEMENT * chosen)]}
+    changes = [abs(speeds[finer] - speeds[coarser]) / abs(speeds[finer])
+               for coarser, finer in zip(speeds, list(speeds)[1:])]
+    # every mesh before the chosen one changed by more than the tolerance on refining; the chosen one not
+    assert all(change > COARSE_START.swimming_speed_tolerance for change in changes[:-1])
+    assert changes[-1] <= COARSE_START.swimming_speed_tolerance
+
+
+def test_a_mesh_whose_speed_has_not_converged_within_max_bands_is_refused_with_the_change():
+    with pytest.raises(NotSimulated, match=r"the flagellum would need more than max_bands = 18 bands: its free-space "
+                                           r"swimming speed still changes by \d+\.\d+% from 15 to 19 bands "
+                                           r"\(tolerance 0.40%\)"):
+        measured_promastigote(STUDY_MEAN_CELL, replace(COARSE_START, max_bands=18))

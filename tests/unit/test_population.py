@@ -18,7 +18,8 @@ from leishsim.swimmer.mesh_rule import MeshRule, measured_promastigote
 from leishsim.video.population import PAPER_DISTRIBUTIONS
 
 #: a coarse mesh for tests: the study's mean cell on 12 bands, the body of 80 triangles
-COARSE = MeshRule(band_length_per_bend_radius=5.0, min_bands=6, body_subdivisions=1)
+COARSE = MeshRule(band_length_per_bend_radius=5.0, min_bands=6, body_subdivisions=1,
+                  swimming_speed_tolerance=None)
 
 #: the mean cell of the study's Fig. 4a (N = 126 tracked cells)
 STUDY_MEAN_CELL = MeasuredCell(**{name: distribution.mean for name, distribution in PAPER_DISTRIBUTIONS.items()})

@@ -295,7 +295,7 @@ def test_every_flagellum_of_the_paper_sample_clears_its_body(paper_population):
     """The module docstring's argument, on the paper's 32 simulated cells: a base gap of the
     mesh rule's keeps every flagellum vertex out of the body over a beat, at any bend."""
     rule = MeshRule(band_length_per_bend_radius=8.0, min_bend_radius_per_flagellum_radius=1.0, max_bands=10 ** 6,
-                    min_bands=6, body_subdivisions=1)
+                    min_bands=6, body_subdivisions=1, swimming_speed_tolerance=None)
     for cell in paper_population[:32]:
         swimmer = measured_promastigote(MeasuredCell(**beat_parameters(cell)), rule)
         assert swimmer.morphology.flagellum_base_gap <= 0.03

@@ -29,7 +29,8 @@ from leishsim.video.population import population_imaging
 from leishsim.video.synth import CellParameters, frame_margin_um, render_video
 
 IMAGING = population_imaging(0)  # 200 frames/s, 1.28 s, 0.25 µm/px
-SAME_MESH = MeshRule(band_length_per_bend_radius=100.0, min_bands=12, body_subdivisions=1)
+SAME_MESH = MeshRule(band_length_per_bend_radius=100.0, min_bands=12, body_subdivisions=1,
+                     swimming_speed_tolerance=None)
 APPROACH = StandardApproach(theta_over_pi=0.35, start_gap=0.3, beats=20.0, steps_per_beat=10)
 SWIMMING = {"swim_speed_um_s": 5.0, "turning_rate": 0.1, "initial_base_um": (30.0, 30.0)}
 CELLS = {

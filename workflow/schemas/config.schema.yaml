@@ -492,10 +492,17 @@ properties:
         additionalProperties: false
         properties:
           band_length_per_bend_radius: {type: number, exclusiveMinimum: 0,
-                                        description: Band length over the beat's tightest bend radius 1/(A k²).}
+                                        description: Band length over the beat's tightest bend radius 1/(A k²), before the speed check.}
+          swimming_speed_tolerance:
+            description: >
+              The bands are refined by 1.25 until the free-space swimming speed changes by at most this
+              fraction from one mesh to the next, and the coarser is used; null builds the first mesh unchecked.
+            type: [number, "null"]
+            exclusiveMinimum: 0
+          speed_phases: {type: integer, minimum: 1, description: Beat phases over which the speed check averages.}
           min_bend_radius_per_flagellum_radius: {type: number, minimum: 1,
                                                  description: Cells bending tighter than this many flagellum radii are not simulated.}
-          max_bands: {type: integer, minimum: 2, description: Cells needing more bands are not simulated.}
+          max_bands: {type: integer, minimum: 2, description: Cells needing more bands to run on are not simulated (the speed check's finer mesh may have more).}
           base_gaps:
             description: Flagellar base gaps (10 µm) tried in turn until the flagellum clears the body over a beat.
             type: array

@@ -150,6 +150,19 @@ def single_use_velocity(swimmer, t, *, x0, orientation, quadrature=None):
     return mobility.velocity, mobility.angular_velocity
 
 
+def free_space_swimming_speed(swimmer, n_phases=8):
+    """U = (1/n) Σ_k U₁(kT/n): the free-space swimming speed along the cell axis x1,
+    beat-averaged over n equally spaced phases (simulation units; the pusher's is negative).
+
+    Each phase is a fresh solve of the cell-frame mobility problem (base at the origin), and
+    no phase state is kept: a mesh refinement study meets each mesh's phases once.
+    """
+    speeds = [solve_mobility(swimmer.mesh(t), wall=False, centre=np.zeros(3),
+                             deformation_velocity=swimmer.surface_velocity(t)).velocity[0]
+              for t in swimmer.period * np.arange(n_phases) / n_phases]
+    return float(np.mean(speeds))
+
+
 def instantaneous_solve(swimmer, t, *, x0, orientation, wall=True, wall_force=None, quadrature=None, guess=None):
     """:func:`instantaneous_velocity` at (t, x0, orientation), as a :class:`Solve`.
 

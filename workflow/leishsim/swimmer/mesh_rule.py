@@ -5,9 +5,16 @@ x2 = A[sin(kξ + φ) − sin φ] is at its crests, radius ρ = 1/(A k²), k = 2�
 differ far more in ρ than the study's cell (ρ = 2.4 µm): the study's measured mean beat
 has ρ = 0.25 µm, under twice the flagellum's radius. So
 
-- the flagellum is cut into ``max(min_bands, ⌈L_f / (band_length_per_bend_radius · ρ)⌉)``
+- the flagellum is first cut into ``max(min_bands, ⌈L_f / (band_length_per_bend_radius · ρ)⌉)``
   bands, so that a band is a fixed fraction of the tightest bend (and never coarser than
   the study's mesh);
+- the bands are then refined by factors of 1.25 (:data:`BAND_REFINEMENT`) until the
+  free-space swimming speed U, beat-averaged over ``speed_phases`` phases, changes by at most
+  ``swimming_speed_tolerance`` (of the finer mesh's U) from one mesh to the next, and the
+  coarser of the two is used
+  (the finer is built only for this check, and may have more than ``max_bands`` bands). The
+  error of U falls about as the third power of the band (order 2.8–3.2 measured), so the mesh
+  used is within about 2.2 times the tolerance of the converged U;
 - the flagellar base gap is the smallest of ``base_gaps`` that keeps every flagellum
   vertex outside the body over a beat (a steep beat leaves the base close to the
   anterior pole);
@@ -21,8 +28,9 @@ The rule's defaults come from the convergence of the free-space swimming speed a
 beat-averaged near-wall rate with the bands (``tests/benchmarks/measured_mesh.py``, quoted
 in the README's population section): at ρ = 1.2 flagellum radii a band of 0.75 ρ is within
 1 % of a mesh with four times the bands, while at 1.1 radii the bands do not converge
-(the error grows from 242 to 484 bands). A slow swimmer of short wavelength near the limit
-(ρ = 1.21 radii, λ = 2.6 µm) is 3.5 % off at 0.75 ρ and 0.4 % at half that band.
+(the error grows from 242 to 484 bands). The speed check is what holds cells whose error
+at 0.75 ρ is larger: a slow swimmer of short wavelength near the limit (ρ = 1.21 radii,
+λ = 2.6 µm, U 2.5 % of the wave speed) is 3.5 % off at 0.75 ρ, and the check refines it.
 """
 
 import math
@@ -30,9 +38,13 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from leishsim.dynamics.velocity import free_space_swimming_speed
 from leishsim.swimmer.measured import LENGTH_UNIT_UM, NotSimulated
 from leishsim.swimmer.morphology import Morphology
 from leishsim.swimmer.promastigote import VirtualPromastigote
+
+#: the factor by which the speed check refines the bands (module docstring)
+BAND_REFINEMENT = 1.25
 
 
 @dataclass(frozen=True)
@@ -41,9 +53,13 @@ class MeshRule:
 
     Lengths in the simulation's units. ``points_per_band``, ``cap_rings`` and the body's
     ``body_subdivisions`` are the study's production mesh; ``min_bands`` its 25 bands.
+    ``swimming_speed_tolerance``: the relative change of U between meshes at which the bands
+    stop being refined; None builds the first mesh unchecked (tests, the quick run).
     """
 
     band_length_per_bend_radius: float = 0.75
+    swimming_speed_tolerance: float | None = 0.004
+    speed_phases: int = 8
     min_bend_radius_per_flagellum_radius: float = 1.2
     min_bands: int = 25
     max_bands: int = 200
@@ -98,8 +114,30 @@ def body_clearance(swimmer, phases):
 
 def measured_promastigote(cell, rule=MeshRule()):
     """The virtual promastigote of a :class:`~leishsim.swimmer.measured.MeasuredCell` by ``rule``
-    (a :class:`MeshRule`); NotSimulated, with the reason, for a cell outside the rule's range."""
+    (a :class:`MeshRule`), its bands refined until its free-space swimming speed has converged
+    (module docstring); NotSimulated, with the reason, for a cell outside the rule's range."""
     bands = rule.bands(cell)
+    swimmer = _clearing_promastigote(cell, rule, bands)
+    if rule.swimming_speed_tolerance is None:
+        return swimmer
+    speed = free_space_swimming_speed(swimmer, rule.speed_phases)
+    while True:
+        finer = _clearing_promastigote(cell, rule, math.ceil(BAND_REFINEMENT * bands))
+        finer_speed = free_space_swimming_speed(finer, rule.speed_phases)
+        change = abs(finer_speed - speed) / abs(finer_speed)
+        if change <= rule.swimming_speed_tolerance:
+            return swimmer
+        if finer.morphology.flagellum_bands > rule.max_bands:
+            raise NotSimulated(f"the flagellum would need more than max_bands = {rule.max_bands} bands: its "
+                               f"free-space swimming speed still changes by {change:.2%} "
+                               f"from {bands} to {finer.morphology.flagellum_bands} bands (tolerance "
+                               f"{rule.swimming_speed_tolerance:.2%})")
+        bands = finer.morphology.flagellum_bands
+        swimmer, speed = finer, finer_speed
+
+
+def _clearing_promastigote(cell, rule, bands):
+    """The cell on ``bands`` flagellum bands with the smallest base gap that clears the body."""
     beat = cell.beat()
     phases = 2.0 * math.pi * np.arange(rule.clearance_phases) / rule.clearance_phases
     for gap in rule.base_gaps:
