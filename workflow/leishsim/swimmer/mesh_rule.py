@@ -11,10 +11,10 @@ has ρ = 0.25 µm, under twice the flagellum's radius. So
 - the bands are then refined by factors of 1.25 (:data:`BAND_REFINEMENT`) until the
   free-space swimming speed U, beat-averaged over ``speed_phases`` phases, changes by at most
   ``swimming_speed_tolerance`` (of the finer mesh's U) from one mesh to the next, and the
-  coarser of the two is used
-  (the finer is built only for this check, and may have more than ``max_bands`` bands). The
-  error of U falls about as the third power of the band (order 2.8–3.2 measured), so the mesh
-  used is within about 2.2 times the tolerance of the converged U;
+  coarser of the two is used (the finer is built only for this check, and may have more than
+  ``max_bands`` bands). The error of U falls about as the third power of the band (order
+  2.8–3.2 measured), so the mesh used is within about 2.2 times the tolerance of the
+  converged U;
 - the flagellar base gap is the smallest of ``base_gaps`` that keeps every flagellum
   vertex outside the body over a beat (a steep beat leaves the base close to the
   anterior pole);
