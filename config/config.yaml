@@ -224,7 +224,8 @@ population_runs:
     band_length_per_bend_radius: 0.75
     swimming_speed_tolerance: 0.004  # the mesh within about 1 % of the converged swimming speed
     speed_phases: 8
-    min_bend_radius_per_flagellum_radius: 1.2
+    max_element_aspect: 2.0  # points around the rings raised where the bands would make slivers
+    min_bend_radius_per_flagellum_radius: 1.1
     max_bands: 200
     base_gaps: [0.01, 0.02, 0.03, 0.04, 0.05]
     clearance_phases: 32

@@ -68,6 +68,18 @@ def test_the_bands_keep_a_fixed_fraction_of_the_tightest_bend():
     assert swimmer.beat.frequency == pytest.approx(3.14) and swimmer.beat.wavelength == pytest.approx(0.421)
 
 
+def test_the_rings_get_more_points_where_the_bands_would_make_slivers():
+    rule = UNCHECKED  # six points around, elements at most twice as long around as along
+    cell = STUDY_MEAN_CELL  # flagellum 14.9 µm, radius 0.15 µm: six points are 0.157 µm apart
+    # six points make elements of aspect 2 at a band of 0.0785 µm, 189.8 bands
+    assert [rule.ring_points(cell, bands) for bands in (79, 189, 190, 300, 400)] == [6, 6, 8, 10, 14]
+    for bands in (190, 300, 400):  # the fewest even points within the aspect
+        points = rule.ring_points(cell, bands)
+        assert 2 * math.pi * 0.15 / points <= 2.0 * 14.9 / bands < 2 * math.pi * 0.15 / (points - 2)
+    swimmer = measured_promastigote(cell, replace(rule, band_length_per_bend_radius=0.25, max_bands=300))  # 235 bands
+    assert (swimmer.morphology.flagellum_bands, swimmer.morphology.flagellum_points_per_band) == (235, 8)
+
+
 def test_a_steep_base_gets_the_smallest_base_gap_that_clears_the_body():
     # the study's mean beat leaves the base at up to 69° from the axis: at the study's base gap
     # of 0.1 µm its tube enters the body's anterior pole
@@ -84,14 +96,14 @@ def test_a_steep_base_gets_the_smallest_base_gap_that_clears_the_body():
 
 def test_cells_outside_the_validated_range_are_refused_with_the_reason():
     tight = MeasuredCell(31.0, 2.6, 3.0, 15.0, 10.0)  # bend radius 0.057 µm, under the tube's 0.15
-    with pytest.raises(NotSimulated, match=r"bends the flagellum to a radius of 0.0571 µm, below 1.2 × its radius "
+    with pytest.raises(NotSimulated, match=r"bends the flagellum to a radius of 0.0571 µm, below 1.1 × its radius "
                                            r"\(0.15 µm\): the flagellum would fold through itself"):
         measured_promastigote(tight)
     nearly = MeasuredCell(31.0, 3.5, 2.2, 15.0, 10.0)  # 0.141 µm: folds
     unvalidated = MeasuredCell(31.0, 3.5, 2.0, 15.0, 10.0)  # 0.155 µm, 1.03 radii
     with pytest.raises(NotSimulated, match=r"radius of 0.141 µm, .*: the flagellum would fold through itself"):
         measured_promastigote(nearly)
-    with pytest.raises(NotSimulated, match=r"radius of 0.155 µm, below 1.2 × .*: the least the mesh is validated for"):
+    with pytest.raises(NotSimulated, match=r"radius of 0.155 µm, below 1.1 × .*: the least the mesh is validated for"):
         measured_promastigote(unvalidated)
     with pytest.raises(NotSimulated, match=r"would need \d+ mesh bands .* more than max_bands = 30"):
         measured_promastigote(STUDY_MEAN_CELL, MeshRule(max_bands=30))

@@ -61,6 +61,7 @@ def test_a_simulated_cell_reports_its_run_in_seconds_and_beats():
     approach = StandardApproach(start_gap=0.02, beats=3.0, steps_per_beat=8)
     trajectory, row = population_row("default", _beat_row(), approach, COARSE)
     assert row["status"] == "simulated" and row["flagellum_bands"] == COARSE.bands(STUDY_MEAN_CELL)
+    assert row["flagellum_points_per_band"] == COARSE.points_per_band
     assert row["flagellum_base_gap_um"] == pytest.approx(0.2)
     duration = trajectory["t"].iloc[-1] - trajectory["t"].iloc[0]
     assert row["beats_simulated"] == pytest.approx(duration * 3.14)

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from leishsim.analysis import solver_validation as sv
+from leishsim.analysis.convergence import observed_order
 from leishsim.geometry import capped_tube, icosphere, merge
 from leishsim.stokes import exact
 from leishsim.stokes.solve import resistance_matrix
@@ -93,6 +94,25 @@ def test_thin_flagellum_converges_and_agrees_with_slender_body_theory():
     for d, r in zip(default, refined):
         assert abs(d["computed"] / r["computed"] - 1) <= 5e-3, (d, r)
         assert r["relative_error"] <= 1.5 * epsilon, r
+
+
+def test_a_tube_bent_to_the_mesh_rules_limit_converges_with_elements_of_one_shape():
+    """One sine wave bent at its crests to 1.1 tube radii, the least the population's mesh rule
+    admits (leishsim.swimmer.mesh_rule): on meshes refined in both directions, the bands and the
+    points per ring together as the rule's ``max_element_aspect`` keeps them, every diagonal
+    entry of the resistance converges at an observed order of 3.4 to 6.2 (measured 2026-12-23),
+    and the last refinement changes none by more than 1.3e-4."""
+    radius, wavelength = 0.015, 0.35
+    k = 2 * math.pi / wavelength
+    x = np.linspace(0.0, wavelength, 801)
+    centreline = np.column_stack([x, np.sin(k * x) / (1.1 * radius * k * k), np.zeros_like(x)])
+    points = (6, 8, 10, 12)
+    diagonals = np.array([np.diag(resistance_matrix(
+        capped_tube(centreline, radius, n_bands=math.ceil(35 * p / 6), points_per_band=p, cap_rings=1),
+        wall=False, centre=(wavelength / 2, 0.0, 0.0))) for p in points])
+    for column in diagonals.T:
+        assert observed_order(column[1:], points[1:]) >= 2.5, column
+        assert abs(column[-2] / column[-1] - 1) <= 3e-4, column
 
 
 ACCURATE_QUADRATURE = {"near_factor": 3.0, "max_depth": 9, "duffy_points": 16, "far_factor": 12.0,

@@ -500,6 +500,12 @@ properties:
             type: [number, "null"]
             exclusiveMinimum: 0
           speed_phases: {type: integer, minimum: 1, description: Beat phases over which the speed check averages.}
+          max_element_aspect:
+            description: >
+              The most a ring's vertex spacing around the flagellum, 2πr/P, may be in band lengths L_f/n:
+              the points per ring P are raised in steps of two where the bands would make slivers.
+            type: number
+            exclusiveMinimum: 0
           min_bend_radius_per_flagellum_radius: {type: number, minimum: 1,
                                                  description: Cells bending tighter than this many flagellum radii are not simulated.}
           max_bands: {type: integer, minimum: 2, description: Cells needing more bands to run on are not simulated (the speed check's finer mesh may have more).}

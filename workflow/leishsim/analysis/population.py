@@ -38,8 +38,8 @@ from leishsim.swimmer.mesh_rule import measured_promastigote
 
 #: columns of the population table, in order
 POPULATION_COLUMNS = ("source", "cell", "status", *PARAMETERS, *(standard_error_column(p) for p in PARAMETERS),
-                      "bend_radius_um", "flagellum_bands", "flagellum_base_gap_um", "start_h", "outcome",
-                      "beats_simulated", "time_to_contact_s", "time_to_contact_beats", "contact_theta_over_pi",
+                      "bend_radius_um", "flagellum_bands", "flagellum_points_per_band", "flagellum_base_gap_um",
+                      "start_h", "outcome", "beats_simulated", "time_to_contact_s", "time_to_contact_beats", "contact_theta_over_pi",
                       "contact_part", "contact_distance_from_tip_um", "final_theta_over_pi", "final_h", "min_gap")
 #: the outcome of a cell that was not simulated
 NOT_SIMULATED = "not simulated"
@@ -115,6 +115,7 @@ def population_row(source, row, approach, rule, *, checkpoint=None):
     contact = summary["outcome"] == "contact"
     result.update(
         status="simulated", flagellum_bands=swimmer.morphology.flagellum_bands,
+        flagellum_points_per_band=swimmer.morphology.flagellum_points_per_band,
         flagellum_base_gap_um=swimmer.morphology.flagellum_base_gap * LENGTH_UNIT_UM, start_h=run.h,
         outcome=summary["outcome"], beats_simulated=duration * swimmer.beat.frequency,
         time_to_contact_s=duration * TIME_UNIT_S if contact else math.nan,

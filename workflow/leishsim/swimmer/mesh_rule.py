@@ -12,25 +12,36 @@ has ρ = 0.25 µm, under twice the flagellum's radius. So
   free-space swimming speed U, beat-averaged over ``speed_phases`` phases, changes by at most
   ``swimming_speed_tolerance`` (of the finer mesh's U) from one mesh to the next, and the
   coarser of the two is used (the finer is built only for this check, and may have more than
-  ``max_bands`` bands). The error of U falls about as the third power of the band (order
-  2.8–3.2 measured), so the mesh used is within about 2.2 times the tolerance of the
-  converged U;
+  ``max_bands`` bands). The error of U falls about as the third power of the mesh size or faster
+  (observed orders 3.4–4.3 at 1.1–1.13 radii), so the mesh used is within about twice the
+  tolerance of the converged U;
+- every mesh keeps its elements no longer around the tube than ``max_element_aspect`` times
+  their length along it: the points per ring P start at the swimmer's ``points_per_band`` and
+  are raised in steps of two while the spacing around a ring, 2πr/P, exceeds
+  ``max_element_aspect`` band lengths L_f/n (:meth:`MeshRule.ring_points`). Refining the bands
+  alone, at six points around, turns the elements into slivers, and the solution then drifts
+  instead of converging: a tube about one sine wave with ρ = 1.1 r changes its drag by 3e-5,
+  1.2e-4 and 1e-3 over three doublings of the bands, at an aspect of 1.3 to 10, while with
+  twice the points around it is steady to 1e-5; a measured cell at 1.1 radii changed its U by
+  2.2 % from 242 to 484 bands (aspect 2.6 to 5.1);
 - the flagellar base gap is the smallest of ``base_gaps`` that keeps every flagellum
   vertex outside the body over a beat (a steep beat leaves the base close to the
   anterior pole);
 - a cell is not simulated, with the reason (:class:`NotSimulated`), where ρ is below
   ``min_bend_radius_per_flagellum_radius`` flagellum radii (below one radius the flagellum
-  would fold through itself; close above it the tube's inner sides, 2(ρ − r) apart across a
-  crest, are not resolved), where no base gap clears the body, or where the mesh would need
-  more than ``max_bands`` bands.
+  would fold through itself; close above it, where the tube's inner sides are 2(ρ − r) apart
+  across a crest, the mesh is not validated), where no base gap clears the body, or where the
+  mesh would need more than ``max_bands`` bands.
 
 The rule's defaults come from the convergence of the free-space swimming speed and of a
-beat-averaged near-wall rate with the bands (``tests/benchmarks/measured_mesh.py``, quoted
-in the README's population section): at ρ = 1.2 flagellum radii a band of 0.75 ρ is within
-1 % of a mesh with four times the bands, while at 1.1 radii the bands do not converge
-(the error grows from 242 to 484 bands). The speed check is what holds cells whose error
-at 0.75 ρ is larger: a slow swimmer of short wavelength near the limit (ρ = 1.21 radii,
-λ = 2.6 µm, U 2.5 % of the wave speed) is 3.5 % off at 0.75 ρ, and the check refines it.
+beat-averaged near-wall rate (``tests/benchmarks/measured_mesh.py``, quoted in the README's
+population section), on the rule's mesh and two finer ones refined in both directions (the
+bands and the points per ring together, the elements' shape kept), against the Richardson
+extrapolation of the three: at ρ = 1.1 flagellum radii (λ = 3.5 µm) the rule's mesh, 190
+bands on 8 points per ring, is within 0.35 % in U, 0.36 % in ḣ and 0.19 % in θ̇ of the
+extrapolated limit (observed orders 3.4–4.0). The speed check is what holds the cells whose
+error at 0.75 ρ is larger, slow swimmers with short waves: that cell's 121 bands of 0.75 ρ are
+1.3 % off in U, and the check refines them.
 """
 
 import math
@@ -55,12 +66,14 @@ class MeshRule:
     ``body_subdivisions`` are the study's production mesh; ``min_bands`` its 25 bands.
     ``swimming_speed_tolerance``: the relative change of U between meshes at which the bands
     stop being refined; None builds the first mesh unchecked (tests, the quick run).
+    ``max_element_aspect``: the most a ring's vertex spacing 2πr/P may be, in band lengths L_f/n.
     """
 
     band_length_per_bend_radius: float = 0.75
     swimming_speed_tolerance: float | None = 0.004
     speed_phases: int = 8
-    min_bend_radius_per_flagellum_radius: float = 1.2
+    max_element_aspect: float = 2.0
+    min_bend_radius_per_flagellum_radius: float = 1.1
     min_bands: int = 25
     max_bands: int = 200
     base_gaps: tuple = (0.01, 0.02, 0.03, 0.04, 0.05)
@@ -98,6 +111,13 @@ class MeshRule:
                                f"{self.band_length_per_bend_radius:g} × the bend radius "
                                f"{cell.bend_radius_um:.3g} µm), more than max_bands = {self.max_bands}")
         return bands
+
+    def ring_points(self, cell, bands):
+        """Points per ring P of ``cell``'s flagellum on ``bands`` bands: ``points_per_band``, or the
+        least even number for which 2πr/P ≤ ``max_element_aspect`` · L_f/bands, if that is more."""
+        radius_um = cell.flagellum_width_um / 2.0
+        around = math.pi * radius_um * bands / (self.max_element_aspect * cell.flagellum_length_um)
+        return max(self.points_per_band, 2 * math.ceil(around))
 
 
 def body_clearance(swimmer, phases):
@@ -145,7 +165,7 @@ def _clearing_promastigote(cell, rule, bands):
             body_length=cell.body_length_um / LENGTH_UNIT_UM, body_diameter=cell.body_width_um / LENGTH_UNIT_UM,
             flagellum_length=cell.flagellum_length_um / LENGTH_UNIT_UM,
             flagellum_diameter=cell.flagellum_width_um / LENGTH_UNIT_UM, flagellum_base_gap=gap,
-            body_subdivisions=rule.body_subdivisions, flagellum_points_per_band=rule.points_per_band,
+            body_subdivisions=rule.body_subdivisions, flagellum_points_per_band=rule.ring_points(cell, bands),
             flagellum_bands=bands, flagellum_cap_rings=rule.cap_rings)
         swimmer = VirtualPromastigote(morphology, beat)
         if body_clearance(swimmer, phases) > 1.0:
