@@ -2,8 +2,8 @@
 the memory budget ``leishsim.dynamics.velocity.PHASE_STATE_BYTES``.
 
 A run at T/N meets N phases a beat (2N where the step halves near the wall); when it keeps
-fewer states than that, every solve builds its phase's state again (the free-space matrix
-and its LU). From the paper's rolled tip-first start (puller, θ = 0.35π, h = 1.4,
+fewer states than that, it builds again (the free-space matrix and its LU) those that do not
+fit, once a beat each (leishsim.dynamics.velocity.phase_state). From the paper's rolled tip-first start (puller, θ = 0.35π, h = 1.4,
 ψ = 0.1π, g = 1e4; the step check's runs at T/40 and T/80), after one beat that builds the
 states, it times three more beats with each way of keeping them (the count, the budget,
 the count again), one thread as in a job, and prints the CPU seconds a beat (the wall

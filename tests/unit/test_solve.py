@@ -9,6 +9,7 @@ from leishsim.dynamics import WallForce, instantaneous_velocity
 from leishsim.dynamics.velocity import (instantaneous_solve, lab_mesh, phase_state, release_phase_states,
                                        single_use_velocity)
 from leishsim.geometry import capped_tube, icosphere, merge
+import leishsim.dynamics.velocity as velocity
 import leishsim.stokes.solve as solve
 from leishsim.stokes.solve import (SingleLayer, dense_factor, plus_rotated_blocks, resistance_matrix, solve_dense,
                                    solve_mobility, solve_preconditioned)
@@ -175,15 +176,36 @@ def test_a_configuration_met_once_is_solved_directly_as_a_phase_state_would():
     np.testing.assert_allclose(direct_angular_velocity, angular_velocity, atol=1e-10 * np.linalg.norm(angular_velocity))
 
 
-def test_phase_states_are_kept_within_their_memory_budget_the_least_recently_met_forgotten(monkeypatch):
+def test_phase_states_are_kept_within_their_memory_budget_other_swimmers_forgotten_first(monkeypatch):
     cell = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
+    other = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=12))
     release_phase_states()
     first = phase_state(cell, 0.0)
     monkeypatch.setattr("leishsim.dynamics.velocity.PHASE_STATE_BYTES", 2.5 * first.nbytes)  # room for two
-    second = phase_state(cell, 0.1)
-    assert phase_state(cell, 0.0) is first  # met again, so 0.1 is now the least recent
-    phase_state(cell, 0.2)
-    assert phase_state(cell, 0.0) is first
-    assert phase_state(cell, 0.1) is not second  # forgotten, built anew
-    np.testing.assert_array_equal(phase_state(cell, 0.1).free_space.matrix, second.free_space.matrix)
+    elsewhere = phase_state(other, 0.0)
+    second = phase_state(cell, 0.1)  # the other swimmer's state makes room
+    assert phase_state(cell, 0.0) is first and phase_state(cell, 0.1) is second
+    assert phase_state(other, 0.0) is not elsewhere  # forgotten, built anew
+    np.testing.assert_array_equal(phase_state(other, 0.0).free_space.matrix, elsewhere.free_space.matrix)
+    release_phase_states()
+
+
+def test_a_run_whose_beat_meets_more_phases_than_fit_builds_fewer_states_than_it_meets(monkeypatch):
+    """Phases met as a run meets them, each at two solves in a row, three a beat with room for
+    two: after the first beat one or two are built a beat, where forgetting the least recently
+    met would build all three every beat."""
+    cell = VirtualPromastigote(Morphology(body_subdivisions=1, flagellum_bands=11))
+    release_phase_states()
+    first = phase_state(cell, 0.0)
+    monkeypatch.setattr("leishsim.dynamics.velocity.PHASE_STATE_BYTES", 2.5 * first.nbytes)
+    built = []
+    build = velocity._build_phase_state
+    monkeypatch.setattr("leishsim.dynamics.velocity._build_phase_state", lambda *a: built.append(a[1]) or build(*a))
+    per_beat = []
+    for _ in range(4):
+        before = len(built)
+        for t in (0.0, 0.0, 0.1, 0.1, 0.2, 0.2):
+            phase_state(cell, t)
+        per_beat.append(len(built) - before)
+    assert per_beat[0] == 2 and all(1 <= n <= 2 for n in per_beat[1:]), per_beat
     release_phase_states()

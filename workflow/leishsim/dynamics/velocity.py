@@ -23,11 +23,11 @@ import numpy as np
 from leishsim.geometry import TriangleMesh
 from leishsim.stokes.solve import SingleLayer, dense_factor, mobility_system, solve_mobility
 
-#: bytes of phase states kept, at most, the least recently met forgotten first. The study's
-#: cell's states are about 16 MB each (the free-space matrix and its factors), so a run at
-#: T/80 halved once near the wall (160 phases a beat) meets each of its phases again; a
-#: population cell of 120 bands (about 115 MB a state) keeps about 55. Kept by count (48),
-#: the step checks' runs at T/40 and T/80 built a state for nearly every solve.
+#: bytes of phase states kept, at most (:func:`phase_state`). The study's cell's states are
+#: about 16 MB each (the free-space matrix and its factors), so a run at T/80 halved once near
+#: the wall (160 phases a beat) meets each of its phases again; a population cell of 120 bands
+#: (about 115 MB a state) keeps about 55. Kept by count (48), the step checks' runs at T/40 and
+#: T/80 built a state for nearly every solve.
 PHASE_STATE_BYTES = 6 * 2**30
 
 
@@ -59,10 +59,22 @@ _kept_states = OrderedDict()
 
 
 def phase_state(swimmer, t, quadrature=None):
-    """The :class:`PhaseState` of ``swimmer`` at time t, kept while the states met since
-    take less than :data:`PHASE_STATE_BYTES`: a caller meets a phase again by asking for the
-    same time within the beat (a float, so exactly the same one)."""
-    key = (swimmer, float(t), None if quadrature is None else tuple(sorted(quadrature.items())))
+    """The :class:`PhaseState` of ``swimmer`` at time t, kept within :data:`PHASE_STATE_BYTES`:
+    a caller meets a phase again by asking for the same time within the beat (a float, so
+    exactly the same one).
+
+    Over the budget, the states of other swimmers (or quadratures) are forgotten first, the
+    least recently met first; then the swimmer's own state met most recently before the one
+    just built. A run meets its phases in the same cycle every beat, each at two solves in a
+    row (a step's corrector and the next step's predictor). Forgetting the least recently met
+    would forget each phase just before it comes round again, so that a run whose beat meets
+    more phases than fit built every phase anew every beat; this way most of the cycle stays,
+    a phase just built is kept for its second solve, and a beat builds about as many states as
+    do not fit (a population cell of 187 bands on 8 points, 0.4 GB a state, keeps 15 of its 20
+    phases).
+    """
+    owner = (swimmer, None if quadrature is None else tuple(sorted(quadrature.items())))
+    key = (owner, float(t))
     state = _kept_states.get(key)
     if state is not None:
         _kept_states.move_to_end(key)
@@ -70,8 +82,8 @@ def phase_state(swimmer, t, quadrature=None):
     state = _kept_states[key] = _build_phase_state(swimmer, float(t), quadrature)
     kept_bytes = sum(kept.nbytes for kept in _kept_states.values())
     while kept_bytes > PHASE_STATE_BYTES and len(_kept_states) > 1:
-        _, forgotten = _kept_states.popitem(last=False)
-        kept_bytes -= forgotten.nbytes
+        others = [kept for kept in _kept_states if kept[0] != owner]  # the least recently met first
+        kept_bytes -= _kept_states.pop(others[0] if others else list(_kept_states)[-2]).nbytes
     return state
 
 
