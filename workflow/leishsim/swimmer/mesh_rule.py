@@ -13,7 +13,7 @@ has ρ = 0.25 µm, under twice the flagellum's radius. So
   ``swimming_speed_tolerance`` (of the finer mesh's U) from one mesh to the next, and the
   coarser of the two is used (the finer is built only for this check, and may have more than
   ``max_bands`` bands). The error of U falls about as the third power of the mesh size or faster
-  (observed orders 3.4–4.3 at 1.1–1.13 radii), so the mesh used is within about twice the
+  (observed orders 3.4 and 4.0 at 1.1 and 1.13 radii), so the mesh used is within about twice the
   tolerance of the converged U;
 - every mesh keeps its elements no longer around the tube than ``max_element_aspect`` times
   their length along it: the points per ring P start at the swimmer's ``points_per_band`` and
