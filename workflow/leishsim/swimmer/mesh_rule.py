@@ -40,8 +40,8 @@ bands and the points per ring together, the elements' shape kept), against the R
 extrapolation of the three: at ρ = 1.1 flagellum radii (λ = 3.5 µm) the rule's mesh, 190
 bands on 8 points per ring, is within 0.35 % in U, 0.36 % in ḣ and 0.19 % in θ̇ of the
 extrapolated limit (observed orders 3.4–4.0). The speed check is what holds the cells whose
-error at 0.75 ρ is larger, slow swimmers with short waves: that cell's 121 bands of 0.75 ρ are
-1.3 % off in U, and the check refines them.
+error at 0.75 ρ is larger, slow swimmers with short waves: the 1.1-radius cell's 121 bands of
+0.75 ρ are 1.3 % off in U, and the check refines them.
 """
 
 import math
