@@ -22,8 +22,8 @@ has ρ = 0.25 µm, under twice the flagellum's radius. So
   alone, at six points around, turns the elements into slivers, and the solution then drifts
   instead of converging: a tube about one sine wave with ρ = 1.1 r changes its drag by 3e-5,
   1.2e-4 and 1e-3 over three doublings of the bands, at an aspect of 1.3 to 10, while with
-  twice the points around it is steady to 1e-5; a measured cell at 1.1 radii changed its U by
-  2.2 % from 242 to 484 bands (aspect 2.6 to 5.1);
+  twice the points around it changes by 1.2e-5 (``tests/benchmarks/sliver_drift.py``); a
+  measured cell at 1.1 radii changed its U by 2.2 % from 242 to 484 bands (aspect 2.6 to 5.1);
 - the flagellar base gap is the smallest of ``base_gaps`` that keeps every flagellum
   vertex outside the body over a beat (a steep beat leaves the base close to the
   anterior pole);
