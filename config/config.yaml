@@ -237,6 +237,9 @@ validation:
     - [6, 25, 1]
     - [12, 49, 3]
     - [24, 97, 7]
+  slender_spheroid_resolutions:  # [rings, points per ring]; 16 x 6 is within 1 % at aspect 43
+    - [16, 6]
+    - [48, 8]
   # the beat-averaged (ḣ, θ̇, ψ̇) just above contact, on finer flagellum meshes and a finer near-wall quadrature
   near_contact:
     configurations:

@@ -122,3 +122,17 @@ def quick_run(tmp_path_factory):
     run = snakemake("all", "--cores", "2", "--configfile", "config/quick.yaml", cwd=root)
     assert run.returncode == 0, run.stderr[-4000:]
     return root
+
+
+@pytest.fixture
+def frame_margin_um():
+    """margin(cell, imaging): the least distance (µm) from a synthetic cell to its image's border
+    over its video, negative where it leaves the frame."""
+    from leishsim.video.synth import cell_bounds_um, frame_limits_um
+
+    def margin(cell, imaging):
+        x_min, x_max, y_min, y_max = cell_bounds_um(cell, imaging)
+        left, right, top, bottom = frame_limits_um(imaging)
+        return min(x_min - left, right - x_max, y_min - top, bottom - y_max)
+
+    return margin

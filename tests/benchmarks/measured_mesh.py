@@ -8,7 +8,7 @@ points per ring and the bands in proportion, so that every mesh has elements of 
 - U, the free-space swimming speed: the beat average over 8 phases of the axial velocity
   (10 µm per 0.1 s);
 - ḣ and θ̇ near the wall, beat-averaged over 16 phases
-  (leishsim.analysis.phase_plane.beat_averaged_velocity) at θ = 0.35π with the cell's lowest
+  (leishsim.analysis.phase_plane.phase_samples) at θ = 0.35π with the cell's lowest
   point over the beat 0.3 (3 µm) above the wall. The gap, not the height of the flagellar
   base, is held: a base at h = 0.3 would put a long flagellum through the wall at this angle.
 
@@ -42,8 +42,9 @@ import yaml
 from yardstick import lu_seconds_default_threads  # tests/benchmarks/
 
 from leishsim.analysis.convergence import richardson
-from leishsim.analysis.phase_plane import beat_averaged_velocity, contact_height
+from leishsim.analysis.phase_plane import contact_height, phase_samples, planar_rates
 from leishsim.dynamics.velocity import free_space_swimming_speed, release_phase_states
+from leishsim.swimmer.frames import planar_configuration
 from leishsim.swimmer.measured import FLAGELLUM_WIDTH_UM, MeasuredCell
 from leishsim.swimmer.mesh_rule import MeshRule, measured_promastigote
 from leishsim.swimmer.morphology import Morphology
@@ -77,7 +78,8 @@ def limit_cell(wavelength_um=3.5):
 
 def near_wall_rates(swimmer, h):
     """(ḣ, θ̇) beat-averaged at (h, θ = 0.35π)."""
-    return beat_averaged_velocity(swimmer, h, THETA, n_phases=WALL_PHASES)
+    x0, orientation = planar_configuration(h, THETA)
+    return phase_samples(swimmer, x0, orientation, planar_rates, n_phases=WALL_PHASES).mean(axis=0)
 
 
 def refined(swimmer, extra_points):

@@ -12,6 +12,8 @@ has the capsule's area too: by Weyl's tube formula the cylinder part has area
 2π r × its length whatever the curvature.
 """
 
+import math
+
 import numpy as np
 import pytest
 from scipy.integrate import quad
@@ -20,7 +22,7 @@ from scipy.optimize import brentq
 from scipy.spatial import cKDTree
 from scipy.special import elliprg
 
-from leishsim.geometry import TriangleMesh, capped_tube, ellipsoid, icosphere, merge
+from leishsim.geometry import TriangleMesh, capped_tube, ellipsoid, icosphere, merge, ringed_spheroid
 
 CELL_BODY_AXES = (0.55, 0.175, 0.175)
 TRIAXIAL_AXES = (1.0, 0.7, 0.4)
@@ -160,6 +162,7 @@ MESHES = {
     "triaxial ellipsoid": lambda: ellipsoid(TRIAXIAL_AXES, 3),
     "straight tube": lambda: capped_tube(straight_centreline(), FLAGELLUM_RADIUS),
     "curved tube": lambda: capped_tube(flagellum_centreline(), FLAGELLUM_RADIUS),
+    "slender spheroid": lambda: ringed_spheroid(1.0, 1.0 / 43, rings=24, points_per_ring=6),
 }
 
 
@@ -494,6 +497,29 @@ def test_tube_quadratic_area_converges_at_fourth_order(centreline):
     assert np.all(np.array(quadratic_errors) < np.array(flat_errors))
 
 
+@pytest.mark.parametrize("rings, points_per_ring", [(2, 3), (7, 6), (24, 8)])
+def test_ringed_spheroid_nodes_lie_on_it(rings, points_per_ring):
+    a, b = 1.0, 1.0 / 43
+    mesh = ringed_spheroid(a, b, rings=rings, points_per_ring=points_per_ring)
+    assert len(mesh.faces) == 2 * rings * points_per_ring and len(mesh.vertices) == rings * points_per_ring + 2
+    for points in (mesh.vertices, mesh.edge_midpoints.reshape(-1, 3)):
+        residual = (points[:, 0] / a) ** 2 + (points[:, 1] ** 2 + points[:, 2] ** 2) / b**2 - 1
+        assert np.max(np.abs(residual)) <= 1e-13
+    assert_shared_edges_have_identical_midpoints(mesh)
+    assert_midpoints_are_near_their_chord_midpoints(mesh)
+
+
+def test_ringed_spheroid_quadratic_area_converges_at_fourth_order():
+    """Against the prolate spheroid's area 2πb² (1 + a arcsin(e)/(b e)); halving the polar and
+    the angular spacing together halves h."""
+    a, b = 1.0, 0.2
+    e = math.sqrt(1 - (b / a) ** 2)
+    exact = 2 * np.pi * b**2 * (1 + a / (b * e) * math.asin(e))
+    meshes = [ringed_spheroid(a, b, rings=8 * 2**i - 1, points_per_ring=6 * 2**i) for i in range(4)]
+    assert_second_order([abs(m.area / exact - 1) for m in meshes])
+    assert_fourth_order([abs(quadratic_area(m) / exact - 1) for m in meshes])
+
+
 def test_curved_tube_midpoints_sit_at_radius_and_half_band_arclength():
     centreline = flagellum_centreline()
     n_bands, points_per_band, cap_rings = 25, 6, 1
@@ -587,6 +613,9 @@ TIGHT_ARC = [[0.1 * np.cos(u), 0.1 * np.sin(u), 0.0] for u in np.linspace(0, 1.5
         (lambda: capped_tube([[0, 0, 0], [1, 0, 0]], 0.1, points_per_band=2), "points_per_band"),
         (lambda: capped_tube([[0, 0, 0], [1, 0, 0]], 0.1, cap_rings=-1), "cap_rings"),
         (lambda: capped_tube(TIGHT_ARC, 0.12), "curvature"),
+        (lambda: ringed_spheroid(1.0, 0.0, rings=4, points_per_ring=6), "semi_minor must be a positive"),
+        (lambda: ringed_spheroid(1.0, 0.1, rings=1, points_per_ring=6), "rings must be an integer >= 2"),
+        (lambda: ringed_spheroid(1.0, 0.1, rings=4, points_per_ring=2), "points_per_ring"),
     ],
 )
 def test_invalid_input_raises(build, message):

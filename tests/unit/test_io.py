@@ -23,7 +23,7 @@ def test_table_round_trip_is_deterministic_and_carries_provenance(tmp_path):
 
 def test_failed_write_leaves_no_file(tmp_path):
     frame = pd.DataFrame({"bad": [object()]})
-    with pytest.raises(Exception):
+    with pytest.raises(ValueError, match="column bad"):  # pyarrow's ArrowInvalid names the column
         write_table(frame, tmp_path / "c.parquet", parameters={})
     assert not (tmp_path / "c.parquet").exists()
 

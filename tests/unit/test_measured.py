@@ -60,8 +60,8 @@ def test_a_bad_measurement_is_refused_by_name():
 
 def test_the_bands_keep_a_fixed_fraction_of_the_tightest_bend():
     rule = UNCHECKED
-    cell = STUDY_MEAN_CELL  # bend radius 0.254 µm, flagellum 14.9 µm
-    assert rule.bands(cell) == math.ceil(14.9 / (0.75 * cell.bend_radius_um))
+    cell = STUDY_MEAN_CELL  # bend radius λ²/(4π² A) = 4.21²/(4π² 1.77) = 0.2537 µm, flagellum 14.9 µm
+    assert rule.bands(cell) == 79  # 14.9 / (0.75 × 0.2537) = 78.3 bands, rounded up
     swimmer = measured_promastigote(cell, rule)
     assert swimmer.morphology.flagellum_bands == rule.bands(cell)
     assert swimmer.morphology.flagellum_length == pytest.approx(1.49)

@@ -6,7 +6,10 @@ import pandas as pd
 import pytest
 
 from leishsim.analysis.convergence import observed_order
+from leishsim.analysis.beat_plane import configuration_rates
 from leishsim.analysis.near_contact import ROW_COLUMNS, convergence_summary, mesh_swimmer, near_contact_rows
+from leishsim.analysis.phase_plane import phase_samples
+from leishsim.swimmer.frames import rolled_orientation
 from leishsim.swimmer.morphology import Morphology
 
 COARSE = Morphology(body_subdivisions=1, flagellum_bands=11)
@@ -29,7 +32,12 @@ def test_every_level_solves_the_production_height():
     assert rows["h"].nunique() == 1
     assert rows["min_gap"].iloc[0] == pytest.approx(0.01, abs=1e-12)
     assert rows["min_gap"].iloc[1] == pytest.approx(0.01, abs=2e-3)  # the same tube, other vertices
-    assert np.all(np.isfinite(rows[["hdot", "thetadot"]].to_numpy()))
+    # each level's rates are the beat average of its own swimmer's phases at the production height
+    for level, mesh in enumerate([[6, 11, 1], [8, 15, 1]]):
+        swimmer = mesh_swimmer(COARSE, BEAT, "puller", mesh)
+        samples = phase_samples(swimmer, np.array([rows["h"].iloc[0], 0.0, 0.0]), rolled_orientation(0.5 * np.pi, 0.0),
+                                configuration_rates, n_phases=2)
+        assert rows[["hdot", "thetadot"]].iloc[level].tolist() == pytest.approx(samples.mean(axis=0)[:2], rel=1e-10)
     assert np.all(np.abs(rows["rolldot"]) < 1e-9 * np.abs(rows["thetadot"]).max())  # planar: no roll by symmetry
 
 
@@ -39,7 +47,8 @@ def test_a_rolled_configuration_sits_at_its_own_contact_height_and_rolls():
                              refine_below_gap=0.05)
     assert rows["roll_over_pi"].tolist() == [0.1] * 3
     assert rows["min_gap"].iloc[0] == pytest.approx(0.01, abs=1e-12)
-    assert np.all(np.abs(rows["rolldot"]) > 0.0)
+    # a roll of 0.1π turns the beat plane: ψ̇ is 0.22 θ̇ (2026-12-24), not the planar round-off (< 1e-9 θ̇)
+    assert np.all(np.abs(rows["rolldot"]) > 0.1 * np.abs(rows["thetadot"]))
     planar = near_contact_rows(COARSE, BEAT, {**configuration, "roll_over_pi": 0.0}, [[6, 11, 1], [8, 15, 1]],
                                {"near_factor": 2.0}, n_phases=2, refine_below_gap=0.05)
     assert planar["h"].iloc[0] != pytest.approx(rows["h"].iloc[0], abs=1e-3)  # rolling moves the contact

@@ -40,11 +40,13 @@ def test_each_closed_part_carries_no_mean_normal_density(two_part_body):
     geometry = element_geometry(two_part_body)
     normals = np.cross(geometry[:, 1] - geometry[:, 0], geometry[:, 2] - geometry[:, 0])
     n_body = 42  # vertices of the icosphere, listed first by merge
-    for part in (slice(0, n_body), slice(n_body, None)):
+    # the flux on flat faces of the mean vertex density, not the solver's quadrature: 4.4e-7 on the
+    # body and 2.5e-5 on the tail (2026-12-24)
+    for part, measured in ((slice(0, n_body), 4.4e-7), (slice(n_body, None), 2.5e-5)):
         faces = np.all((two_part_body.faces >= (part.start or 0)) & (two_part_body.faces < (part.stop or 10**9)), axis=1)
         flux = sum(normals[f] @ mobility.density[two_part_body.faces[f]].mean(axis=0) for f in np.flatnonzero(faces))
         scale = np.abs(mobility.density).max() * np.linalg.norm(normals[faces], axis=1).sum()
-        assert abs(flux) <= 2e-2 * scale
+        assert abs(flux) <= 2.5 * measured * scale
 
 
 def test_a_mesh_through_the_wall_is_refused():

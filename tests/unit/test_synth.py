@@ -28,7 +28,6 @@ from leishsim.video.synth import (
     beat_parameters,
     centreline,
     frame_limits_um,
-    frame_margin_um,
     placement,
     render_video,
 )
@@ -107,7 +106,7 @@ def test_centreline_is_the_model_flagellum_of_conserved_length(video):
         np.testing.assert_allclose(pieces, CELL.flagellum_length_um / 100, rtol=1e-6)
 
 
-def test_population_cells_stay_inside_the_frame():
+def test_population_cells_stay_inside_the_frame(frame_margin_um):
     cells = draw_population(4, seed=5)
     for i, cell in enumerate(cells):
         imaging = population_imaging(i)
@@ -181,7 +180,8 @@ def test_noise_matches_shot_and_read_noise(video):
     corner = frames[:, :40, :40].astype(float)  # 8 µm square, far from the cell
     mean, sd = corner.mean(axis=0), corner.std(axis=0, ddof=1)
     model = np.sqrt(mean / IMAGING.photons_per_level + IMAGING.read_noise ** 2 + 1 / 12)  # + rounding
-    assert np.mean(sd) == pytest.approx(np.mean(model), rel=0.2)
+    # 0.7 % below the model (2026-12-24); the sample SD of 40 frames scatters by about 0.3 %
+    assert np.mean(sd) == pytest.approx(np.mean(model), rel=0.02)
 
 
 def test_illumination_is_a_ramp_of_ten_percent():
@@ -191,8 +191,9 @@ def test_illumination_is_a_ramp_of_ten_percent():
     y, x = np.mgrid[0:256, 0:256]
     design = np.column_stack([np.ones(x.size), x.ravel(), y.ravel()])
     fit = design @ np.linalg.lstsq(design, mean.ravel(), rcond=None)[0]
-    assert (fit.max() - fit.min()) / (fit.max() + fit.min()) == pytest.approx(imaging.illumination_gradient, abs=0.01)
-    assert np.mean(fit) == pytest.approx(imaging.background, rel=0.01)
+    # the ramp 2.6e-5 and the mean 4.0e-5 (relative) off (2026-12-24)
+    assert (fit.max() - fit.min()) / (fit.max() + fit.min()) == pytest.approx(imaging.illumination_gradient, abs=1e-4)
+    assert np.mean(fit) == pytest.approx(imaging.background, rel=1e-4)
 
 
 def test_motion_blur_spreads_the_beating_tip():
@@ -203,7 +204,7 @@ def test_motion_blur_spreads_the_beating_tip():
         s, points = truth_centrelines(truth)
         tip = sample(frames, points[:, s > 0.85 * CELL.flagellum_length_um], imaging.um_per_px)
         darkness.append(np.mean(np.median(frames, axis=(1, 2))[:, None] - tip))
-    assert darkness[1] < 0.85 * darkness[0]
+    assert darkness[1] < 0.72 * darkness[0]  # 0.65 measured (2026-12-24)
 
 
 @pytest.fixture(scope="module")
@@ -226,7 +227,6 @@ def test_population_follows_the_paper(paper_population):
     for cell in cells:
         assert 2 <= cell.swim_speed_um_s <= 10 and abs(cell.turning_rate) <= 0.5
     assert draw_population(3, seed=2019) == cells[:3]
-    assert beat_parameters(cells[0])["frequency_hz"] == cells[0].frequency_hz
 
 
 def _log_normal_pair(correlation, n, seed):

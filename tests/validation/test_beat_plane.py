@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from leishsim.analysis.beat_plane import RATES, configuration_rates, roll_rate_table
-from leishsim.analysis.phase_plane import beat_averaged_velocity, phase_samples
+from leishsim.analysis.phase_plane import phase_samples, planar_rates
 from leishsim.dynamics.rotations import rotation_from_vector
-from leishsim.swimmer.frames import axis_angle, orientation_rates, roll_angle, rolled_orientation
+from leishsim.swimmer.frames import axis_angle, orientation_rates, planar_configuration, roll_angle, rolled_orientation
 from leishsim.swimmer.morphology import Morphology
 from leishsim.swimmer.promastigote import VirtualPromastigote
 
@@ -61,8 +61,8 @@ def test_rates_are_undefined_with_the_axis_along_the_normal():
 
 def test_zero_roll_gives_the_phase_plane_and_no_roll_rate():
     hdot, thetadot, rolldot = rolled_samples(PULLER, 0.9, 0.45 * np.pi, 0.0).mean(axis=0)
-    assert (hdot, thetadot) == pytest.approx(beat_averaged_velocity(PULLER, 0.9, 0.45 * np.pi, n_phases=8),
-                                            rel=1e-12, abs=1e-15)
+    planar = phase_samples(PULLER, *planar_configuration(0.9, 0.45 * np.pi), planar_rates, n_phases=8)
+    assert (hdot, thetadot) == pytest.approx(tuple(planar.mean(axis=0)), rel=1e-12, abs=1e-15)
     assert abs(rolldot) < 1e-10 * abs(thetadot)
 
 
@@ -90,7 +90,10 @@ def test_roll_rate_vanishes_far_from_the_wall():
 def test_table_masks_configurations_at_the_wall():
     table = roll_rate_table(PULLER, [0.3 * np.pi], [0.2, 1.2], ROLL, n_phases=4, contact_gap=1e-3)
     assert table["masked"].tolist() == [True, False]
-    for rate in RATES:
-        assert np.isnan(table[rate].iloc[0]) and np.isfinite(table[rate].iloc[1])
-        assert table[f"{rate}_error"].iloc[1] >= 0
+    samples = rolled_samples(PULLER, 1.2, 0.3 * np.pi, ROLL, n_phases=4)
+    for k, rate in enumerate(RATES):
+        assert np.isnan(table[rate].iloc[0]) and np.isnan(table[f"{rate}_error"].iloc[0])
+        assert table[rate].iloc[1] == pytest.approx(samples[:, k].mean(), rel=1e-12)
+        assert table[f"{rate}_error"].iloc[1] == pytest.approx(abs(samples[:, k].mean() - samples[::2, k].mean()),
+                                                               rel=1e-9)
     assert table["roll"].iloc[0] == ROLL and table["theta_over_pi"].iloc[0] == pytest.approx(0.3)

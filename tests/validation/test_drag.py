@@ -108,16 +108,19 @@ def test_the_original_omits_exactly_the_cells_where_our_straight_cell_meets_the_
         assert (gap <= 0) == np.isnan(row.published), row
 
 
-@pytest.mark.parametrize("h, theta_over_pi, body_length", [(0.6, 0.4, 1.1), (0.6, 0.5, 1.1), (0.6, 0.4, 0.11),
-                                                           (0.6, 0.4, 0.44), (0.6, 0.4, 0.77)])
-def test_paper_resolution_drag_difference_matches_the_original_table(h, theta_over_pi, body_length):
-    """The row nearest the wall at the paper's mesh, against Table 1 (one decimal). Stated
+PUBLISHED_CELLS = (published_table().dropna().drop_duplicates(["h", "theta_over_pi", "body_length"])
+                   [["h", "theta_over_pi", "body_length", "published"]].itertuples(index=False, name=None))
+
+
+@pytest.mark.parametrize("h, theta_over_pi, body_length, published", list(PUBLISHED_CELLS))
+def test_paper_resolution_drag_difference_matches_the_original_table(h, theta_over_pi, body_length, published):
+    """Every value of Table 1 (24 distinct cells, one decimal) at the paper's mesh. Stated
     tolerance: 7 % for the two discretisations (the original's mesh and quadrature are not
-    ours) plus half the last published digit."""
-    published = published_table().query(
-        "h == @h and theta_over_pi == @theta_over_pi and body_length == @body_length")["published"]
+    ours) plus half the last published digit. Measured 2026-12-24: ours lies up to 6.1 % below and
+    up to 6.0 % above, at most 5.7 % beyond the printed digit; the tolerance is not 2.5 times
+    that, since the difference is the two codes', not an error of either."""
     ours = drag_difference(h, np.pi * theta_over_pi, body_length=body_length)
-    assert abs(ours - published.iloc[0]) <= 0.07 * published.iloc[0] + 0.05
+    assert abs(ours - published) <= 0.07 * published + 0.05
 
 
 def test_flat_elements_are_the_chord_triangles_and_converge_at_second_order():

@@ -26,7 +26,7 @@ from leishsim.swimmer.mesh_rule import MeshRule
 from leishsim.video.analysis import analyse_video
 from leishsim.video.io import write_avi
 from leishsim.video.population import population_imaging
-from leishsim.video.synth import CellParameters, frame_margin_um, render_video
+from leishsim.video.synth import CellParameters, render_video
 
 IMAGING = population_imaging(0)  # 200 frames/s, 1.28 s, 0.25 µm/px
 SAME_MESH = MeshRule(band_length_per_bend_radius=100.0, min_bands=12, body_subdivisions=1,
@@ -45,7 +45,7 @@ GAP_TOLERANCE = 0.015
 
 
 @pytest.mark.parametrize("name", CELLS)
-def test_a_tracked_cell_behaves_as_its_ground_truth(name, tmp_path):
+def test_a_tracked_cell_behaves_as_its_ground_truth(name, tmp_path, frame_margin_um):
     cell = CELLS[name]
     assert frame_margin_um(cell, IMAGING) > 0  # the cell stays in the frame
     frames, _ = render_video(cell, IMAGING, seed=5)

@@ -4,8 +4,9 @@
 import numpy as np
 import pytest
 
-from leishsim.analysis.phase_plane import (COLUMNS, averaging_error, beat_averaged_velocity, clear_heights,
-                                           contact_height, phase_plane_chunk, phase_velocities, plane_swimmer, time_reversed)
+from leishsim.analysis.phase_plane import (COLUMNS, averaging_error, clear_heights, contact_height,
+                                           phase_plane_chunk, phase_samples, planar_rates, plane_swimmer,
+                                           time_reversed)
 from leishsim.dynamics import instantaneous_velocity
 from leishsim.dynamics.velocity import lab_mesh, minimum_gap
 from leishsim.swimmer.frames import planar_configuration
@@ -17,13 +18,19 @@ PULLER = VirtualPromastigote(COARSE)
 PUSHER = PULLER.with_mode("pusher")
 
 
+def phase_velocities(swimmer, h, theta, *, n_phases):
+    """(ḣ, θ̇) = (U₁, −Ω₃) of the frozen planar configuration (h, θ) at n phases, shape (n, 2)."""
+    x0, orientation = planar_configuration(h, theta)
+    return phase_samples(swimmer, x0, orientation, planar_rates, n_phases=n_phases)
+
+
 @pytest.mark.parametrize("h, theta", [(0.8, 0.4 * np.pi), (1.5, 0.7 * np.pi)])
 def test_pusher_field_is_the_reversed_puller(h, theta):
     """The pusher's shape at t is the puller's at −t, so each of its velocities is the
     puller's at the mirrored phase, negated; the averages are negatives up to the
     round-off of the phase differences, ε/h_φ ≈ 2e-11 relative (phases −φ and 2π − φ)."""
-    puller = np.array(beat_averaged_velocity(PULLER, h, theta, n_phases=8))
-    pusher = np.array(beat_averaged_velocity(PUSHER, h, theta, n_phases=8))
+    puller = np.array(phase_velocities(PULLER, h, theta, n_phases=8).mean(axis=0))
+    pusher = np.array(phase_velocities(PUSHER, h, theta, n_phases=8).mean(axis=0))
     scale = np.abs(phase_velocities(PULLER, h, theta, n_phases=8)).max()
     assert np.max(np.abs(pusher + puller)) < 1e-9 * scale
 
@@ -66,8 +73,8 @@ def test_plane_chunks_and_time_reversal_twins():
 def test_field_is_mirror_symmetric_in_theta(h, theta):
     """F(h, −θ) = F(h, θ) and G(h, −θ) = −G(h, θ): the mirror image is the cell half a
     beat on, and the staggered mesh makes the discrete problem mirror-symmetric too."""
-    hdot, thetadot = beat_averaged_velocity(PULLER, h, theta, n_phases=8)
-    hdot_mirror, thetadot_mirror = beat_averaged_velocity(PULLER, h, -theta, n_phases=8)
+    hdot, thetadot = phase_velocities(PULLER, h, theta, n_phases=8).mean(axis=0)
+    hdot_mirror, thetadot_mirror = phase_velocities(PULLER, h, -theta, n_phases=8).mean(axis=0)
     scale = np.abs(phase_velocities(PULLER, h, theta, n_phases=8)).max()
     assert abs(hdot_mirror - hdot) < 1e-10 * scale
     assert abs(thetadot_mirror + thetadot) < 1e-10 * scale
@@ -76,23 +83,32 @@ def test_field_is_mirror_symmetric_in_theta(h, theta):
 
 @pytest.mark.parametrize("theta", [0.0, np.pi])
 def test_no_turning_head_on_or_facing_away(theta):
-    _, thetadot = beat_averaged_velocity(PULLER, 1.6, theta, n_phases=8)
+    _, thetadot = phase_velocities(PULLER, 1.6, theta, n_phases=8).mean(axis=0)
     scale = np.abs(phase_velocities(PULLER, 1.6, theta, n_phases=8)).max()
     assert abs(thetadot) < 1e-10 * scale
 
 
-def test_far_from_the_wall_the_field_is_free_swimming():
-    """ḣ → x̂1·Q Ū_cell and θ̇ → 0 with Ū_cell the free-space beat-averaged velocity."""
-    theta = 0.3 * np.pi
+def test_far_from_the_wall_the_field_decays_to_free_swimming_as_a_force_dipole():
+    """ḣ → −U cos θ and θ̇ → 0, U the free-space beat-averaged speed (no wall in its solves).
+
+    A force-free swimmer's far field is a force dipole, whose wall image moves it by O(h⁻²) and
+    turns it at O(h⁻³) (Berke, Turner, Berg & Lauga 2008, PRL 101, 038102): each doubling of h
+    divides the deviations by 4 and 8. Measured 2026-12-24 at θ = 0.35π: exponents 1.86 and 1.91
+    for ḣ, 3.07 and 3.05 for θ̇ over h = 10, 20, 40; at h = 40, 2.1e-5 U and 1.0e-6 U.
+    """
+    theta = 0.35 * np.pi
     x0, orientation = planar_configuration(40.0, theta)
     times = np.arange(8) * PULLER.period / 8
     free = np.mean([instantaneous_velocity(PULLER, t, x0=x0, orientation=orientation, wall=False)[0]
                     for t in times], axis=0)
-    hdot, thetadot = beat_averaged_velocity(PULLER, 40.0, theta, n_phases=8)
     speed = np.linalg.norm(free)
-    assert free[0] == pytest.approx(-np.cos(theta) * speed, rel=1e-6)  # swims along its axis
-    assert abs(hdot - free[0]) < 0.01 * speed
-    assert abs(thetadot) < 1e-3 * speed
+    assert free[0] == pytest.approx(-np.cos(theta) * speed, rel=1e-9)  # swims along its axis (5e-11)
+    heights = np.array([10.0, 20.0, 40.0])
+    rates = np.array([phase_velocities(PULLER, h, theta, n_phases=8).mean(axis=0) for h in heights])
+    hdot_deviation, thetadot_deviation = np.abs(rates[:, 0] - free[0]) / speed, np.abs(rates[:, 1]) / speed
+    assert np.all(np.abs(np.log2(hdot_deviation[:-1] / hdot_deviation[1:]) - 2.0) <= 0.25), hdot_deviation
+    assert np.all(np.abs(np.log2(thetadot_deviation[:-1] / thetadot_deviation[1:]) - 3.0) <= 0.15), thetadot_deviation
+    assert hdot_deviation[-1] <= 5e-5 and thetadot_deviation[-1] <= 2.5e-6
 
 
 def test_averaging_error_estimate_bounds_the_doubled_average():
@@ -137,12 +153,12 @@ def test_chunk_masks_configurations_that_touch_the_wall():
 
 def test_a_configuration_through_the_wall_is_refused():
     with pytest.raises(ValueError, match="intersects the wall"):
-        beat_averaged_velocity(PULLER, 0.5, 0.1 * np.pi, n_phases=4)
+        phase_velocities(PULLER, 0.5, 0.1 * np.pi, n_phases=4).mean(axis=0)
 
 
 def test_odd_phase_counts_are_refused():
     with pytest.raises(ValueError, match="even"):
-        beat_averaged_velocity(PULLER, 2.0, 0.5 * np.pi, n_phases=5)
+        phase_velocities(PULLER, 2.0, 0.5 * np.pi, n_phases=5).mean(axis=0)
 
 
 def test_plane_swimmer_scales_the_body_volume():

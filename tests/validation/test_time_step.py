@@ -7,7 +7,7 @@ the difference stays within the stated tolerances. The runs use the quick config
 mesh (the step error is a property of the dynamics, not of the mesh): the quick
 collision run (config/quick.yaml) and ten beats in the bulk.
 
-Measured (2026-12-16): collision, contact at t = 0.4800 and 0.4775 (0.5 %), end x0
+Measured (2026-12-16, again 2026-12-24): collision, contact at t = 0.4800 and 0.4775 (0.5 %), end x0
 3.6e-3 apart, θ 5.5e-3 rad apart (and at a quarter step 0.4769, 0.9e-3 and 1.4e-3: the
 differences fall fourfold); bulk, ten beats, end x0 6.9e-4 apart after 0.51 swum, θ
 1.2e-5 rad apart.
@@ -34,8 +34,10 @@ RUNS = {
     "bulk": {"mode": "puller", "theta_over_pi": 0.5, "h": 2.0, "beats": 10, "wall_force": 0.0},
 }
 #: largest allowed difference between the production step and half of it: end time
-#: (relative), end position of x0 (units of 10 µm) and end angle θ (radians)
-TOLERANCES = {"collision": (1e-2, 5e-3, 1e-2), "bulk": (1e-12, 2e-3, 1e-3)}
+#: (relative), end position of x0 (units of 10 µm) and end angle θ (radians); measured
+#: 2026-12-24 as in the module docstring (collision 5.2e-3, 3.6e-3, 5.5e-3; bulk 0, 6.9e-4,
+#: 1.15e-5), about twice that
+TOLERANCES = {"collision": (1e-2, 7.5e-3, 1.2e-2), "bulk": (1e-12, 1.5e-3, 3e-5)}
 
 
 def end_state(entry, steps_per_beat):

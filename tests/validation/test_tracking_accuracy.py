@@ -3,18 +3,18 @@ workflow's own (``leishsim.video.synth``) and an independent one
 (``tests/reference_microscope.py``: another PSF, halo, flagellum and body profile, noise
 model and motion blur), for three cells from the study's typical beat to a long wave.
 
-The issue's target is a median bias below 2 % for every parameter; the benchmark
-``tests/benchmarks/tracking_bias.py`` measures it on 40 cells per imaging condition, this
-test on three cells per renderer, the median of their relative errors.
+The tracker's target is a median bias below 2 % for every parameter; the benchmark
+``tests/benchmarks/tracking_bias.py`` measures it on 40 cells per imaging condition. This test
+holds every one of the three cells per renderer, not their median, to about twice the largest
+error measured on them.
 """
 
-import numpy as np
 import pytest
 import reference_microscope
 
 from leishsim.video.analysis import analyse_video
 from leishsim.video.io import write_avi
-from leishsim.video.synth import CellParameters, Imaging, beat_parameters, frame_margin_um, render_video
+from leishsim.video.synth import CellParameters, Imaging, beat_parameters, render_video
 
 IMAGING = Imaging(fps=200.0, n_frames=128, size=(200, 200), um_per_px=0.25)
 SWIMMING = {"swim_speed_um_s": 6.0, "turning_rate": 0.2}
@@ -23,7 +23,11 @@ CELLS = [
     CellParameters(28.0, 13.0, 1.8, 13.0, 11.0, initial_base_um=(28.0, 22.0), initial_phase=1.0, **SWIMMING),
     CellParameters(40.0, 5.5, 1.2, 17.0, 7.5, initial_base_um=(24.0, 26.0), initial_phase=2.5, **SWIMMING),
 ]
-MEDIAN_BIAS = 0.02
+#: the largest |relative error| of the six videos, measured 2026-12-24: frequency 1.1e-3,
+#: wavelength 1.6e-3, amplitude 1.02e-2, flagellum length 9.2e-3, body length 3.2e-3; the
+#: amplitude and flagellum length held to the 2 % target, a little under 2.5 times
+MAX_ERROR = {"frequency_hz": 3e-3, "wavelength_um": 4e-3, "amplitude_um": 0.02, "flagellum_length_um": 0.02,
+             "body_length_um": 8e-3}
 
 
 def _render(renderer, cell, seed):
@@ -34,7 +38,7 @@ def _render(renderer, cell, seed):
 
 
 @pytest.mark.parametrize("renderer", ["synth", "reference"])
-def test_every_beat_parameter_is_measured_within_two_per_cent(renderer, tmp_path):
+def test_every_beat_parameter_of_every_cell_is_measured_within_two_per_cent(renderer, tmp_path, frame_margin_um):
     errors = []
     for seed, cell in enumerate(CELLS):
         assert frame_margin_um(cell, IMAGING) > 1.0
@@ -43,6 +47,6 @@ def test_every_beat_parameter_is_measured_within_two_per_cent(renderer, tmp_path
         measured = analyse_video(path, fps=IMAGING.fps, um_per_px=IMAGING.um_per_px).parameters()
         truth = beat_parameters(cell)
         errors.append({name: measured[name] / value - 1 for name, value in truth.items()})
-    for name in errors[0]:
-        median = np.median([error[name] for error in errors])
-        assert abs(median) < MEDIAN_BIAS, (name, [round(error[name], 4) for error in errors])
+    for name, tolerance in MAX_ERROR.items():
+        worst = max(abs(error[name]) for error in errors)
+        assert worst <= tolerance, (name, [round(error[name], 4) for error in errors])

@@ -521,7 +521,7 @@ properties:
       (results/tables/solver_validation.csv, results/figures/solver_convergence.png).
     type: object
     additionalProperties: false
-    required: [body_subdivisions, convergence_subdivisions, tube_resolutions, near_contact]
+    required: [body_subdivisions, convergence_subdivisions, tube_resolutions, slender_spheroid_resolutions, near_contact]
     properties:
       body_subdivisions:
         description: Icosphere subdivisions of the spheres and spheroids of the table (2 gives the study's 320 elements).
@@ -548,6 +548,19 @@ properties:
           minItems: 3
           maxItems: 3
         default: [[6, 25, 1], [12, 49, 3], [24, 97, 7]]
+      slender_spheroid_resolutions:
+        description: >
+          Ring meshes of the slender spheroids of aspect ratio 20 and 43 (the flagellum's)
+          compared with Chwang & Wu's exact resistances, each [rings, points_per_ring]
+          (leishsim.geometry.ringed_spheroid; 2 · rings · points elements).
+        type: array
+        minItems: 1
+        items:
+          type: array
+          items: {type: integer, minimum: 3}
+          minItems: 2
+          maxItems: 2
+        default: [[16, 6], [48, 8]]
       near_contact:
         description: >
           Near-contact accuracy (results/tables/near_contact_convergence.csv): the beat-averaged

@@ -24,7 +24,7 @@ import pandas as pd
 
 from leishsim.dynamics.velocity import instantaneous_velocity, lab_mesh, minimum_gap, single_use_velocity
 from leishsim.progress import Progress
-from leishsim.swimmer.frames import planar_configuration, rolled_orientation
+from leishsim.swimmer.frames import rolled_orientation
 from leishsim.swimmer.promastigote import VirtualPromastigote
 
 #: columns of :func:`phase_plane_chunk`
@@ -71,24 +71,6 @@ def phase_samples(swimmer, x0, orientation, rates, *, n_phases, quadrature=None,
         velocity, angular_velocity = velocity_of(swimmer, t, x0=x0, orientation=orientation, quadrature=quadrature)
         samples.append(rates(orientation, velocity, angular_velocity))
     return np.array(samples, dtype=float)
-
-
-def phase_velocities(swimmer, h, theta, *, n_phases, quadrature=None):
-    """Instantaneous planar velocities (U₁, −Ω₃) at the n phase times, shape (n, 2).
-
-    Raises ValueError if any phase of the frozen configuration reaches the wall.
-    """
-    x0, orientation = planar_configuration(h, theta)
-    return phase_samples(swimmer, x0, orientation, planar_rates, n_phases=n_phases, quadrature=quadrature)
-
-
-def beat_averaged_velocity(swimmer, h, theta, *, n_phases=16, quadrature=None):
-    """(ḣ, θ̇) = (F(h, θ), G(h, θ)): the frozen configuration's velocities averaged over n phases.
-
-    Units: lengths of 10 µm, times of 0.1 s; θ in radians. See the module docstring.
-    """
-    hdot, thetadot = phase_velocities(swimmer, h, theta, n_phases=n_phases, quadrature=quadrature).mean(axis=0)
-    return float(hdot), float(thetadot)
 
 
 def averaging_error(samples):

@@ -11,11 +11,13 @@ import math
 import numpy as np
 import pandas as pd
 
-from leishsim.geometry import capped_tube, ellipsoid, icosphere
+from leishsim.geometry import capped_tube, ellipsoid, icosphere, ringed_spheroid
 from leishsim.stokes import exact
 from leishsim.stokes.solve import resistance_matrix, solve_mobility
 
 SPHEROID_ASPECT_RATIOS = (2.0, 3.14, 5.0)
+#: the flagellum's aspect ratio (length 1.3, diameter 0.03) and one between it and the body's
+SLENDER_ASPECT_RATIOS = (20.0, 43.0)
 SHEAR_RATE = 1.0
 
 
@@ -34,15 +36,39 @@ def sphere_free_space(subdivisions, quadrature=None):
             _row("sphere", "rotation", m, np.trace(R[3:, 3:]) / 3, rotation)]
 
 
-def prolate_spheroid(aspect_ratio, subdivisions, quadrature=None):
-    """Prolate spheroid, semi-axes (1, 1/r, 1/r) along x̂1, in unbounded fluid (Chwang & Wu 1975)."""
-    mesh = ellipsoid((1.0, 1.0 / aspect_ratio, 1.0 / aspect_ratio), subdivisions)
+def _spheroid_rows(case, mesh, aspect_ratio, quadrature):
+    """The four resistances of a spheroid mesh (semi-axes 1, 1/r, 1/r along x̂1) against Chwang & Wu."""
     R = resistance_matrix(mesh, wall=False, centre=(0, 0, 0), quadrature=quadrature)
     computed = (R[0, 0], (R[1, 1] + R[2, 2]) / 2, R[3, 3], (R[4, 4] + R[5, 5]) / 2)
     names = ("axial translation", "transverse translation", "axial rotation", "transverse rotation")
     reference = exact.prolate_spheroid_resistance(1.0, 1.0 / aspect_ratio)
-    case = f"spheroid r={aspect_ratio:g}"
     return [_row(case, name, len(mesh.faces), c, r) for name, c, r in zip(names, computed, reference)]
+
+
+def prolate_spheroid(aspect_ratio, subdivisions, quadrature=None):
+    """Prolate spheroid, semi-axes (1, 1/r, 1/r) along x̂1, in unbounded fluid (Chwang & Wu 1975),
+    on the stretched icosphere of the body's mesh."""
+    mesh = ellipsoid((1.0, 1.0 / aspect_ratio, 1.0 / aspect_ratio), subdivisions)
+    return _spheroid_rows(f"spheroid r={aspect_ratio:g}", mesh, aspect_ratio, quadrature)
+
+
+def slender_spheroid(aspect_ratio, rings, points_per_ring, quadrature=None):
+    """A slender prolate spheroid (semi-axes 1, 1/r, 1/r) in unbounded fluid against Chwang & Wu (1975),
+    exact at any aspect ratio, on the ring mesh of :func:`~leishsim.geometry.ringed_spheroid`:
+    the stretched icosphere's elements would be r times longer than wide."""
+    mesh = ringed_spheroid(1.0, 1.0 / aspect_ratio, rings=rings, points_per_ring=points_per_ring)
+    return _spheroid_rows(f"slender spheroid r={aspect_ratio:g}", mesh, aspect_ratio, quadrature)
+
+
+def slender_spheroid_near_wall(aspect_ratio, rings, points_per_ring, *, gap_radii, quadrature=None):
+    """Diagonal of the resistance (6,) about its centre of the spheroid of :func:`slender_spheroid`
+    with its axis along x̂2, parallel to the wall, ``gap_radii`` of its minor semi-axes above it
+    (no exact reference: the tests check its self-convergence)."""
+    b = 1.0 / aspect_ratio
+    centre = (b * (1.0 + gap_radii), 0.0, 0.0)
+    axis_along_x2 = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    mesh = ringed_spheroid(1.0, b, rings=rings, points_per_ring=points_per_ring).transformed(axis_along_x2, centre)
+    return np.diag(resistance_matrix(mesh, wall=True, centre=centre, quadrature=quadrature))
 
 
 def sphere_near_wall(height_over_radius, subdivisions, quadrature=None):
@@ -105,12 +131,17 @@ def thin_tube(points_per_band, bands, cap_rings, *, length=1.3, radius=0.015, qu
     return [_row("tube 1.3 x 0.03", name, len(mesh.faces), c, r) for name, c, r in zip(names, computed, reference)]
 
 
-def validation_table(subdivisions=2, tube_resolutions=((6, 25, 1),), quadrature=None):
-    """Every exact-solution case at one body resolution (20·4^subdivisions triangles),
-    and the flagellum at each (points_per_band, bands, cap_rings) of ``tube_resolutions``."""
+def validation_table(subdivisions=2, tube_resolutions=((6, 25, 1),), slender_resolutions=((16, 6),),
+                     quadrature=None):
+    """Every exact-solution case at one body resolution (20·4^subdivisions triangles), the
+    slender spheroids at each (rings, points_per_ring) of ``slender_resolutions``, and the
+    flagellum at each (points_per_band, bands, cap_rings) of ``tube_resolutions``."""
     rows = sphere_free_space(subdivisions, quadrature) + sedimenting_sphere(subdivisions, quadrature)
     for ratio in SPHEROID_ASPECT_RATIOS:
         rows += prolate_spheroid(ratio, subdivisions, quadrature)
+    for ratio in SLENDER_ASPECT_RATIOS:
+        for resolution in slender_resolutions:
+            rows += slender_spheroid(ratio, *resolution, quadrature)
     for height in exact.SPHERE_NEAR_WALL[:, 0]:
         rows += sphere_near_wall(height, subdivisions, quadrature)
     rows += jeffery_orbit(3.14, subdivisions, quadrature=quadrature)

@@ -300,3 +300,44 @@ def capped_tube(centreline, radius, *, n_bands=25, points_per_band=6, cap_rings=
     ])
     faces, midpoint_nodes = _ring_faces(n_bands + 2 * cap_rings, points_per_band)
     return TriangleMesh(vertices, faces, grid.reshape(-1, 3)[midpoint_nodes])
+
+
+def ringed_spheroid(semi_major, semi_minor, *, rings, points_per_ring):
+    """Prolate spheroid (x1/a)² + (x2² + x3²)/b² = 1 meshed by rings of latitude, for slender ones.
+
+    The icosphere's :func:`~leishsim.geometry.ellipsoid` stretches its triangles by the aspect
+    ratio a/b; here the elements keep their shape at any a/b. Ring i (i = 0..n−1) lies at the
+    polar angle φ_i = π (i + 1)/(n + 1) from the pole (−a, 0, 0), its points at
+    (−a cos φ, b sin φ cos α, b sin φ sin α) with α = 2π (p + ½ (i mod 2))/P, staggered and
+    triangulated as the rings of :func:`capped_tube`; the elements' edge midpoints lie on the
+    spheroid halfway between their ends in (φ, α). Along the equator an element spans π a/(n + 1)
+    axially and 2π b/P around; both shrink towards the poles with the ring radius b sin φ.
+
+    Parameters
+    ----------
+    semi_major, semi_minor : float
+        a > 0 along x̂1 and b > 0 across it (a > b: prolate).
+    rings : int
+        n ≥ 2 rings between the two poles.
+    points_per_ring : int
+        P ≥ 3 vertices a ring.
+
+    Returns
+    -------
+    TriangleMesh
+        Outward oriented, 2 P n faces and P n + 2 vertices, centred at the origin.
+    """
+    a = require_positive("semi_major", semi_major)
+    b = require_positive("semi_minor", semi_minor)
+    rings = require_int("rings", rings, 2)
+    P = require_int("points_per_ring", points_per_ring, 3)
+    # the refined grid of _ring_faces: 2n + 1 rings halfway in φ, 4P angles halfway in α
+    polar = np.pi * (np.arange(2 * rings + 1) + 1) / (2 * (rings + 1))
+    angle = 2.0 * np.pi * np.arange(4 * P) / (4 * P)
+    grid = np.stack(np.broadcast_arrays(-a * np.cos(polar)[:, None], (b * np.sin(polar))[:, None] * np.cos(angle),
+                                        (b * np.sin(polar))[:, None] * np.sin(angle)), axis=-1)
+    stagger = 2 * (np.arange(rings) % 2)
+    ring_vertices = np.stack([ring[k::4] for ring, k in zip(grid[1::2], stagger)])
+    vertices = np.concatenate([[[-a, 0.0, 0.0]], ring_vertices.reshape(-1, 3), [[a, 0.0, 0.0]]])
+    faces, midpoint_nodes = _ring_faces(rings, P)
+    return TriangleMesh(vertices, faces, grid.reshape(-1, 3)[midpoint_nodes])

@@ -14,15 +14,11 @@ inlines them where the assembly calls them by name: a call of a first-class func
 opaque to the compiler (2.3-2.5 times slower, ``tests/benchmarks/bem_solve.py``).
 
 Normalisation (Pozrikidis 1992, *Boundary Integral and Singularity Methods*,
-§2.2 and §2.5): a point force ``F`` at ``y`` in fluid of viscosity µ drives
-
-    u_i(x)      = G_ij(x, y) F_j / (8πµ),
-    p(x)        = P_j(x, y) F_j / 8π,
-    σ_ik(x)     = T_ijk(x, y) F_j / 8π,
-
-so ``T_ijk = −P_j δ_ik + ∂G_ij/∂x_k + ∂G_kj/∂x_i`` (derivatives in the field
-point). Arrays: ``G[i, j]`` shape (3, 3), ``P[j]`` shape (3,), ``T[i, j, k]``
-shape (3, 3, 3).
+§2.2 and §2.5): a point force ``F`` at ``y`` in fluid of viscosity µ drives the
+velocity ``u_i(x) = G_ij(x, y) F_j / (8πµ)``; ``G[i, j]`` has shape (3, 3). The
+pressure and stress of these kernels are not needed by a single-layer solver; the
+NumPy pressures of :mod:`leishsim.stokes.reference` let the tests check that G
+solves the Stokes equations.
 
 The Blakelet (Blake 1971, Proc. Camb. Phil. Soc. 70, 303) is the Green's function
 for a no-slip plane wall. Here the wall is the plane x̂1 = 0 (array index 0), the
@@ -34,13 +30,11 @@ point ``y* = (−y1, y2, y3)``, ``r = x − y``, ``R = x − y*`` and
 
 where ``S_ij(r) = δ_ij/|r| + r_i r_j/|r|³`` is the Stokeslet,
 ``D_il(R) = ∂_l(R_i/|R|³)`` the source dipole and ``Q_inl(R) = ∂_l S_in(R)`` the
-Stokeslet doublet. The source dipole carries no pressure; the doublet's pressure is
-the gradient of the Stokeslet's, which gives ``P`` and ``T`` term by term.
+Stokeslet doublet.
 """
 
 import numpy as np
 from numba import njit
-
 
 
 @njit(cache=True, fastmath=False, inline="always")
@@ -77,38 +71,6 @@ def stokeslet(x, y):
     G = np.empty((3, 3))
     stokeslet_into(x, y, G)
     return G
-
-
-@njit(cache=True, fastmath=False)
-def stokeslet_pressure(x, y):
-    """Pressure vector of the Stokeslet, ``P_j = 2 r_j/r³``; shape (3,)."""
-    P = np.empty(3)
-    r0 = x[0] - y[0]
-    r1 = x[1] - y[1]
-    r2 = x[2] - y[2]
-    inv = 1.0 / np.sqrt(r0 * r0 + r1 * r1 + r2 * r2)
-    c = 2.0 * inv * inv * inv
-    P[0] = c * r0
-    P[1] = c * r1
-    P[2] = c * r2
-    return P
-
-
-@njit(cache=True, fastmath=False)
-def stokeslet_stress(x, y):
-    """Stress tensor of the Stokeslet, ``T_ijk = −6 r_i r_j r_k/r⁵``; shape (3, 3, 3)."""
-    T = np.empty((3, 3, 3))
-    r0 = x[0] - y[0]
-    r1 = x[1] - y[1]
-    r2 = x[2] - y[2]
-    r = (r0, r1, r2)
-    inv = 1.0 / np.sqrt(r0 * r0 + r1 * r1 + r2 * r2)
-    c = -6.0 * inv**5
-    for i in range(3):
-        for j in range(3):
-            for k in range(3):
-                T[i, j, k] = c * r[i] * r[j] * r[k]
-    return T
 
 
 @njit(cache=True, fastmath=False, inline="always")
@@ -179,70 +141,3 @@ def blakelet(x, y):
     G = np.empty((3, 3))
     blakelet_into(x, y, G)
     return G
-
-
-@njit(cache=True, fastmath=False)
-def blakelet_pressure(x, y):
-    """Pressure vector of the Blakelet, shape (3,).
-
-    ``P_j = 2r_j/r³ − 2R_j/R³ − 4h M_jl (δ_0l/R³ − 3R_0R_l/R⁵)``.
-    """
-    P = stokeslet_pressure(x, y)
-    h = y[0]
-    R = np.empty(3)
-    R[0] = x[0] + h
-    R[1] = x[1] - y[1]
-    R[2] = x[2] - y[2]
-    inv = 1.0 / np.sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2])
-    inv3 = inv * inv * inv
-    inv5 = inv3 * inv * inv
-    for j in range(3):
-        m = -1.0 if j == 0 else 1.0
-        gradient = -3.0 * R[0] * R[j] * inv5
-        if j == 0:
-            gradient += inv3
-        P[j] += -2.0 * R[j] * inv3 - 4.0 * h * m * gradient
-    return P
-
-
-@njit(cache=True, fastmath=False)
-def blakelet_stress(x, y):
-    """Stress tensor of the Blakelet, shape (3, 3, 3).
-
-    ``T_ijk = T^S_ijk(r) − T^S_ijk(R) + 2h M_jl [2h ∂_k D_il(R) − ∂_l T^S_i0k(R)]``
-    with ``∂_k D_il = −3(δ_il R_k + δ_ik R_l + δ_kl R_i)/R⁵ + 15 R_iR_kR_l/R⁷``
-    (the source dipole's stress is twice its fully symmetric gradient) and
-    ``∂_l T^S_i0k = −6(δ_il R_0R_k + δ_0l R_iR_k + δ_kl R_iR_0)/R⁵ + 30 R_iR_0R_kR_l/R⁷``.
-    """
-    T = stokeslet_stress(x, y)
-    h = y[0]
-    R = np.empty(3)
-    R[0] = x[0] + h
-    R[1] = x[1] - y[1]
-    R[2] = x[2] - y[2]
-    inv = 1.0 / np.sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2])
-    inv2 = inv * inv
-    inv5 = inv2 * inv2 * inv
-    inv7 = inv5 * inv2
-    for i in range(3):
-        for j in range(3):
-            m = -1.0 if j == 0 else 1.0
-            for k in range(3):
-                image = -6.0 * R[i] * R[j] * R[k] * inv5
-                # l = j: the only term of M_jl that survives.
-                dipole_gradient = 15.0 * R[i] * R[j] * R[k] * inv7
-                doublet_gradient = 30.0 * R[i] * R[0] * R[k] * R[j] * inv7
-                s = 0.0
-                if i == j:
-                    s += R[k]
-                    doublet_gradient -= 6.0 * R[0] * R[k] * inv5
-                if i == k:
-                    s += R[j]
-                if k == j:
-                    s += R[i]
-                    doublet_gradient -= 6.0 * R[i] * R[0] * inv5
-                if j == 0:
-                    doublet_gradient -= 6.0 * R[i] * R[k] * inv5
-                dipole_gradient -= 3.0 * s * inv5
-                T[i, j, k] += -image + 2.0 * h * m * (2.0 * h * dipole_gradient - doublet_gradient)
-    return T

@@ -3,8 +3,10 @@
 Kernels are written in tensor notation with ``np.einsum`` straight from the image
 system of Blake (1971), independently of the loop code in
 :mod:`leishsim.stokes.kernels`, whose docstrings give the formulas and
-normalisation. They broadcast: ``x`` and ``y`` of shape (..., 3) give G (..., 3, 3),
-P (..., 3) and T (..., 3, 3, 3). The wall is x̂1 = 0 (index 0).
+normalisation. They broadcast: ``x`` and ``y`` of shape (..., 3) give G (..., 3, 3)
+and the pressure P (..., 3), with p = P_j F_j / 8π for a point force F (the tests'
+check that G solves the Stokes equations, ∇²G_ij = ∂_i P_j). The wall is x̂1 = 0
+(index 0).
 
 :func:`single_layer_matrix` re-implements the assembly of
 :mod:`leishsim.stokes.assembly` with these kernels: the same discretisation and the
@@ -31,13 +33,9 @@ def stokeslet(x, y):
 
 
 def stokeslet_pressure(x, y):
+    """P_j = 2 r_j / r³."""
     r, d = _separation(x, y)
     return 2.0 * r / d**3
-
-
-def stokeslet_stress(x, y):
-    r, d = _separation(x, y)
-    return -6.0 * np.einsum("...i,...j,...k->...ijk", r, r, r) / d[..., None, None] ** 5
 
 
 def _stokeslet_gradient(R, d):
@@ -54,28 +52,6 @@ def _source_dipole(R, d):
     """``D_il = ∂_l (R_i/|R|³)`` as an array [..., i, l]."""
     d = d[..., None]
     return IDENTITY / d**3 - 3.0 * np.einsum("...i,...l->...il", R, R) / d**5
-
-
-def _source_dipole_gradient(R, d):
-    """``∂_k D_il`` as an array [..., i, l, k]."""
-    d = d[..., None, None]
-    symmetric = (
-        np.einsum("il,...k->...ilk", IDENTITY, R)
-        + np.einsum("ik,...l->...ilk", IDENTITY, R)
-        + np.einsum("lk,...i->...ilk", IDENTITY, R)
-    )
-    return -3.0 * symmetric / d**5 + 15.0 * np.einsum("...i,...l,...k->...ilk", R, R, R) / d**7
-
-
-def _stokeslet_stress_gradient(R, d):
-    """``∂_l T^S_ink(R)`` as an array [..., i, n, k, l]."""
-    d = d[..., None, None, None]
-    terms = (
-        np.einsum("il,...n,...k->...inkl", IDENTITY, R, R)
-        + np.einsum("nl,...i,...k->...inkl", IDENTITY, R, R)
-        + np.einsum("kl,...i,...n->...inkl", IDENTITY, R, R)
-    )
-    return -6.0 * terms / d**5 + 30.0 * np.einsum("...i,...n,...k,...l->...inkl", R, R, R, R) / d**7
 
 
 def _image(x, y):
@@ -99,6 +75,8 @@ def blakelet(x, y):
 
 
 def blakelet_pressure(x, y):
+    """P_j = 2r_j/r³ − 2R_j/R³ − 4h M_jl ∂_l(R_0/R³): the image Stokeslet's and the doublet's
+    pressures (the source dipole carries none)."""
     R, d, h = _image(x, y)
     pressure_gradient = 2.0 * (IDENTITY[0] / d**3 - 3.0 * R[..., :1] * R / d**5)  # ∂_l P^S_0(R)
     return (
@@ -106,17 +84,6 @@ def blakelet_pressure(x, y):
         - stokeslet_pressure(R, 0.0 * R)
         - 2.0 * h[..., None] * pressure_gradient @ WALL_REFLECTION
     )
-
-
-def blakelet_stress(x, y):
-    R, d, h = _image(x, y)
-    h = h[..., None, None, None]
-    # inner[..., i, l, k]: source-dipole stress 2∂_k D_il minus doublet stress ∂_l T^S_i0k
-    inner = 2.0 * h * _source_dipole_gradient(R, d) - np.swapaxes(
-        _stokeslet_stress_gradient(R, d)[..., :, 0, :, :], -1, -2
-    )
-    correction = 2.0 * h * np.einsum("jl,...ilk->...ijk", WALL_REFLECTION, inner)
-    return stokeslet_stress(x, y) - stokeslet_stress(R, 0.0 * R) + correction
 
 
 # ---- assembly ------------------------------------------------------------------------

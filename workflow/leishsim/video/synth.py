@@ -277,13 +277,6 @@ def cell_bounds_um(cell, imaging):
             (lab[..., 1] - pad).min(), (lab[..., 1] + pad).max())
 
 
-def frame_margin_um(cell, imaging):
-    """Least distance (µm) from the cell to the image border over the video (< 0: it leaves)."""
-    x_min, x_max, y_min, y_max = cell_bounds_um(cell, imaging)
-    left, right, top, bottom = frame_limits_um(imaging)
-    return min(x_min - left, right - x_max, y_min - top, bottom - y_max)
-
-
 # --- drawing ----------------------------------------------------------------------------
 
 @functools.cache
