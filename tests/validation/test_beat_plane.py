@@ -87,6 +87,26 @@ def test_roll_rate_vanishes_far_from_the_wall():
     assert abs(far) < 1e-3 * abs(near)
 
 
+def test_the_map_is_the_rate_of_the_roll_angle_along_the_frozen_beat():
+    """The roll-rate map's ψ̇ (the chain rule of :func:`orientation_rates`, averaged over the
+    phases) against a finite difference of ψ itself: the frozen configuration's frame carried
+    through one beat by the finite rotations exp(s Ω_k T/n), ψ read back by :func:`roll_angle`.
+
+    With s = 0.01 the rotations are in the linear regime and the two agree to 1.7e-3 relative
+    (2026-12-24). At s = 1, the beat's own rotations, the frame rolls 16 % faster than the map says
+    (ψ̇ 9.4e-4 against 8.1e-4): the beat's wobble of the frame is of second order, and the map
+    leaves it out by construction."""
+    h, theta, n = 0.9, 0.45 * np.pi, 16
+    start = rolled_orientation(theta, ROLL)
+    omegas = phase_samples(PULLER, np.array([h, 0.0, 0.0]), start, lambda _, u, omega: omega, n_phases=n)
+    mapped = rolled_samples(PULLER, h, theta, ROLL, n_phases=n)[:, 2].mean()
+    scale, frame = 0.01, start
+    for omega in omegas:
+        frame = rotation_from_vector(scale * omega * PULLER.period / n) @ frame
+    rolled = (roll_angle(frame) - ROLL) / (scale * PULLER.period)
+    assert rolled == pytest.approx(mapped, rel=5e-3)
+
+
 def test_table_masks_configurations_at_the_wall():
     table = roll_rate_table(PULLER, [0.3 * np.pi], [0.2, 1.2], ROLL, n_phases=4, contact_gap=1e-3)
     assert table["masked"].tolist() == [True, False]

@@ -111,6 +111,21 @@ def test_far_from_the_wall_the_field_decays_to_free_swimming_as_a_force_dipole()
     assert hdot_deviation[-1] <= 5e-5 and thetadot_deviation[-1] <= 2.5e-6
 
 
+def test_the_production_mesh_is_converged_at_a_mid_field_point():
+    """(ḣ, θ̇) at h = 1, θ = 0.35π, averaged over 8 phases, on the paper's mesh (body 320 elements,
+    flagellum 6 points × 25 bands) and two finer ones (flagellum 9 × 37; body 1280 elements and
+    flagellum 12 × 49). Measured 2026-12-24 against the finest: the paper's mesh 4.0e-4 off in ḣ
+    and 1.8e-3 in θ̇, the middle one 9.2e-5 and 4.5e-4."""
+    x0, orientation = planar_configuration(1.0, 0.35 * np.pi)
+    meshes = [Morphology(), Morphology(flagellum_points_per_band=9, flagellum_bands=37, flagellum_cap_rings=2),
+              Morphology(body_subdivisions=3, flagellum_points_per_band=12, flagellum_bands=49, flagellum_cap_rings=3)]
+    rates = np.array([phase_samples(VirtualPromastigote(mesh), x0, orientation, planar_rates, n_phases=8,
+                                    keep_states=False).mean(axis=0) for mesh in meshes])
+    production_error, middle_error = (np.abs(rates[:2] / rates[2] - 1))
+    assert np.all(production_error <= 2.5 * np.array([4.0e-4, 1.8e-3])), production_error
+    assert np.all(middle_error <= 0.5 * production_error), (middle_error, production_error)
+
+
 def test_averaging_error_estimate_bounds_the_doubled_average():
     h, theta = 0.7, 0.45 * np.pi
     samples = phase_velocities(PULLER, h, theta, n_phases=16)

@@ -120,6 +120,23 @@ def test_drag_table_marks_cells_through_the_wall(quick_run):
     assert (comparison[["cells", "omitted_by_both", "omitted_by_one"]].sum(axis=1) == 16).all()
 
 
+def test_near_contact_verdict_tells_resolved_rates_from_unresolved_ones(quick_run):
+    """The near-contact study's verdict at the quick config's settings: three coarse flagellum
+    meshes (6 x 11 to 10 x 19) and two phases, tolerance 1 %. θ̇ converges wherever no phase of the
+    beat comes within ``refine_below_gap`` of the wall; ḣ of the two configurations whose flagellum
+    nearly touches does not (its finest mesh more than 1 % from the extrapolation, or no observed
+    order), and the verdict says so. (The paper config's five meshes converge every row.)"""
+    table = pd.read_csv(quick_run / "results/tables/near_contact_convergence.csv")
+    settings = yaml.safe_load((quick_run / "config" / "config.yaml").read_text())["validation"]["near_contact"]
+    tolerance = settings["tolerance"]
+    clear_turning = table[(table["near_phases"] == 0) & (table["rate"] == "thetadot")]
+    assert len(clear_turning) == 4 and clear_turning["converged"].all(), clear_turning
+    touching_approach = table[(table["near_phases"] > 0) & (table["rate"] == "hdot")]
+    assert len(touching_approach) == 2 and not touching_approach["converged"].any(), touching_approach
+    criterion = (table["finest_error"] <= tolerance) & (table["quadrature_effect"] <= tolerance)
+    assert (table["converged"] == criterion).all()
+
+
 def test_long_time_table_lists_every_run_with_an_outcome(quick_run):
     from leishsim.analysis.long_time import OUTCOMES
 
