@@ -84,7 +84,7 @@ def test_roll_rate_is_odd_and_the_others_even_in_the_roll():
 def test_roll_rate_vanishes_far_from_the_wall():
     near = rolled_samples(PULLER, 0.9, 0.45 * np.pi, ROLL)[:, 2].mean()
     far = rolled_samples(PULLER, 40.0, 0.45 * np.pi, ROLL)[:, 2].mean()
-    assert abs(far) < 1e-3 * abs(near)
+    assert abs(far) < 5e-5 * abs(near)  # 2.1e-5 at h = 40 (2026-12-24)
 
 
 def test_the_map_is_the_rate_of_the_roll_angle_along_the_frozen_beat():

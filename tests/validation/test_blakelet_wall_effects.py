@@ -33,8 +33,8 @@ def decay_exponent(force_direction, height=1.0):
 
 
 def test_far_field_of_a_wall_parallel_force_decays_as_inverse_square():
-    assert decay_exponent(np.array([0.0, 1.0, 0.0])) == pytest.approx(-2.0, abs=1e-2)
+    assert decay_exponent(np.array([0.0, 1.0, 0.0])) == pytest.approx(-2.0, abs=1.5e-3)  # 6.2e-4 off (2026-12-24)
 
 
 def test_far_field_of_a_wall_normal_force_decays_as_inverse_cube():
-    assert decay_exponent(np.array([1.0, 0.0, 0.0])) == pytest.approx(-3.0, abs=1e-2)
+    assert decay_exponent(np.array([1.0, 0.0, 0.0])) == pytest.approx(-3.0, abs=1e-2)  # 4.9e-3 off (2026-12-24)

@@ -27,7 +27,7 @@ def test_cut_area_of_a_sphere_is_its_cap(offset):
     ones = np.zeros((len(sphere.vertices), 3))
     ones[:, 0] = 1.0
     area = region_integral(sphere, ones, offset * normal, normal)[0]
-    assert area == pytest.approx(2 * np.pi * (1 + offset), rel=2e-4)
+    assert area == pytest.approx(2 * np.pi * (1 + offset), rel=2.5e-5)  # at most 9.8e-6 (2026-12-24)
 
 
 @pytest.mark.parametrize("depth", [0.0, 0.4])
@@ -40,10 +40,10 @@ def test_cut_area_between_two_planes_is_the_exact_zone_or_quarter(depth):
     n, m = np.array([0.0, 0.6, 0.8]), np.array([1.0, 0.0, 0.0])
     if depth:
         area = region_integral(sphere, ones, [depth * n, -depth * n], [n, -n])[0]
-        assert area == pytest.approx(4 * np.pi * depth, rel=5e-4)
+        assert area == pytest.approx(4 * np.pi * depth, rel=1e-5)  # 3.2e-6 (2026-12-24)
     else:
         area = region_integral(sphere, ones, np.zeros((2, 3)), [n, m])[0]
-        assert area == pytest.approx(np.pi, rel=5e-4)
+        assert area == pytest.approx(np.pi, rel=2.5e-4)  # 9.7e-5 (2026-12-24)
 
 
 def test_axial_drag_accumulates_to_the_two_half_drags():
@@ -62,10 +62,10 @@ def test_each_half_of_a_translating_sphere_carries_half_the_stokes_drag():
     sphere = icosphere(3, radius=radius)
     layer = SingleLayer.assemble(sphere, wall=False)
     density = solve_dense(layer.matrix, np.tile([1.0, 0.0, 0.0], len(layer.nodes))).reshape(-1, 3)
-    assert np.allclose(density, [1.5 / radius, 0, 0], atol=2e-3 * 1.5 / radius)
+    assert np.allclose(density, [1.5 / radius, 0, 0], atol=2.5e-4 * 1.5 / radius)  # 8.8e-5 (2026-12-24)
     for normal in ([0.0, 1.0, 0.0], [1.0, 1.0, 0.0] / np.sqrt(2)):
         half = region_integral(sphere, density, np.zeros(3), np.array(normal))
-        assert half[0] == pytest.approx(3 * np.pi * radius, rel=1e-3)
+        assert half[0] == pytest.approx(3 * np.pi * radius, rel=2.5e-5)  # at most 8.5e-6 (2026-12-24)
 
 
 def test_wall_half_drags_more_and_the_difference_fades_with_height():

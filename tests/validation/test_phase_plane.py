@@ -142,7 +142,7 @@ def test_contact_height_is_where_the_lowest_phase_touches():
     gaps = [minimum_gap(lab_mesh(PULLER, t, x0, orientation)) for t in times]
     assert min(gaps) == pytest.approx(0.0, abs=1e-12)
     # facing away, the body's rear pole is lowest: h at contact is the body length
-    assert contact_height(PULLER, np.pi, n_phases=n_phases) == pytest.approx(COARSE.body_length, rel=0.02)
+    assert contact_height(PULLER, np.pi, n_phases=n_phases) == pytest.approx(COARSE.body_length, rel=1e-12)
 
 
 def test_clear_heights_bound_the_mask_from_above():

@@ -47,7 +47,8 @@ def test_far_from_the_wall_the_velocities_are_those_of_free_space():
     for t in (0.0, 0.15):
         near = stacked(*instantaneous_velocity(CELL, t, x0=(50.0, 0.0, 0.0), orientation=orientation))
         free = stacked(*instantaneous_velocity(CELL, t, x0=(0.0, 0.0, 0.0), orientation=orientation, wall=False))
-        assert np.max(np.abs(near - free)) <= 5e-3 * np.max(np.abs(free))
+        # 3.8e-6 at h = 50 (2026-12-24): a force dipole's image, O(h⁻²) with a small coefficient
+        assert np.max(np.abs(near - free)) <= 1e-5 * np.max(np.abs(free))
 
 
 def test_moving_along_the_wall_or_turning_about_its_normal_changes_nothing():
@@ -72,7 +73,7 @@ def test_free_swimming_speed_is_converged_at_the_default_mesh():
     refined = VirtualPromastigote(Morphology(body_subdivisions=3, flagellum_points_per_band=12,
                                              flagellum_bands=49, flagellum_cap_rings=3))
     default, fine = beat_averaged_speed(CELL), beat_averaged_speed(refined)
-    assert abs(default / fine - 1) < 1e-2
+    assert abs(default / fine - 1) < 5e-4  # 2.2e-4 (2026-12-24)
 
 
 def test_heun_is_second_order_in_the_step():
