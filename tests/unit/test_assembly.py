@@ -28,8 +28,8 @@ def test_uniform_traction_of_a_sphere_gives_its_translation():
     sphere = icosphere(3, radius=0.5)
     A = assembly.single_layer_matrix(sphere, kernel="stokeslet")
     velocity = (A @ np.tile([0.0, 3.0, 0.0], len(sphere.vertices))).reshape(-1, 3)
-    # flat faces: the discretisation error is O(h²); here 0.5 %
-    np.testing.assert_allclose(velocity, np.tile([0.0, 1.0, 0.0], (len(velocity), 1)), atol=6e-3)
+    # curved elements on 1280 faces: 6.1e-6 (2026-12-24)
+    np.testing.assert_allclose(velocity, np.tile([0.0, 1.0, 0.0], (len(velocity), 1)), atol=1.5e-5)
 
 
 def test_unknown_quadrature_setting_is_refused():

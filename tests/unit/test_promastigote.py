@@ -115,4 +115,4 @@ def test_lowest_points_lie_just_below_the_meshes_lowest():
     # the parallel cell, beat plane containing the wall normal: the beat reaches 2A = 0.36 below
     # the axis at its deepest, the tube's radius 0.015 below that
     parallel = VirtualPromastigote().lowest_points(np.arange(64) / 64 / 2.8, rolled_orientation(0.5 * np.pi, 0.0))
-    assert parallel.min() == pytest.approx(-0.375, abs=2e-3)
+    assert parallel.min() == pytest.approx(-0.375, abs=1e-6)  # 4.1e-7 (2026-12-24): 64 phases sample the deepest

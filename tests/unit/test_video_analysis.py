@@ -209,7 +209,7 @@ def test_the_stored_spectrum_is_the_one_the_frequency_was_measured_from(tmp_path
     # the whole run, its bad frames bridged: the frame rate kept, no frames closed up
     np.testing.assert_array_equal(frequencies, np.fft.rfftfreq(analysis.run_length, 1 / FPS))
     assert spectral_peak(frequencies, power)[0] == analysis.parameters()["frequency_hz"]
-    assert analysis.frequency_hz == pytest.approx(BEAT_HZ, rel=5e-3)
+    assert analysis.frequency_hz == pytest.approx(BEAT_HZ, rel=4e-3)  # 1.5e-3 (2026-12-24)
     assert arclengths[1] == ARCLENGTH_STEP_UM and power.shape == (len(frequencies), 60)
 
 
@@ -263,4 +263,4 @@ def test_each_measured_parameter_carries_a_standard_error():
     for name in ("wavelength_um", "amplitude_um", "flagellum_length_um", "body_length_um"):
         error = analysis[name.replace("_um", "_se_um")]
         assert 0.0 <= error < 1e-8 * analysis[name], name
-    assert 0.0 <= analysis["frequency_se_hz"] < 0.02 * analysis["frequency_hz"]
+    assert 0.0 <= analysis["frequency_se_hz"] < 1.5e-3 * analysis["frequency_hz"]  # 6.2e-4 (2026-12-24)
