@@ -85,7 +85,8 @@ def test_the_tip_is_placed_where_the_blurred_line_ends(traced_to):
     profile = _line_end_profile(end, sigma)
     points = np.column_stack([np.arange(30.0, traced_to + 0.5, 1.0), np.full(int(traced_to - 29), 30.3)])
     followed = _follow_tip(points, profile, side_px=6.0)
-    assert followed[-1, 0] == pytest.approx(end, abs=0.15)
+    # at most 0.017 px along and 0.018 px across (2026-12-24)
+    assert followed[-1, 0] == pytest.approx(end, abs=0.05)
     assert followed[-1, 1] == pytest.approx(30.3, abs=0.05)
 
 
