@@ -44,3 +44,12 @@ def test_a_sphere_that_touches_the_wall_is_an_error():
     # a vertex on the wall: the force there is unbounded, whatever the quadrature points see
     with pytest.raises(ValueError, match="touches the wall"):
         WallForce(1e3).force_and_torque(icosphere(2, radius=0.2, centre=(0.2, 0.0, 0.0)), np.zeros(3))
+
+
+def test_the_default_force_law_is_the_studys():
+    """Walker et al. (2019), its numerical scheme: f = g e^{−d/l} / (1 − e^{−d/l}) along the wall
+    normal with l = 0.02 (0.2 µm), evaluated in the study's own form at half, one and three ranges."""
+    force = WallForce(1e4)
+    for gap in (0.01, 0.02, 0.06):
+        studys = 1e4 * math.exp(-gap / 0.02) / (1.0 - math.exp(-gap / 0.02))
+        assert force.density(gap) == pytest.approx(studys, rel=1e-13)
