@@ -334,8 +334,9 @@ def ringed_spheroid(semi_major, semi_minor, *, rings, points_per_ring):
     # the refined grid of _ring_faces: 2n + 1 rings halfway in φ, 4P angles halfway in α
     polar = np.pi * (np.arange(2 * rings + 1) + 1) / (2 * (rings + 1))
     angle = 2.0 * np.pi * np.arange(4 * P) / (4 * P)
-    grid = np.stack(np.broadcast_arrays(-a * np.cos(polar)[:, None], (b * np.sin(polar))[:, None] * np.cos(angle),
-                                        (b * np.sin(polar))[:, None] * np.sin(angle)), axis=-1)
+    ring_radius = b * np.sin(polar)[:, None]
+    grid = np.stack(np.broadcast_arrays(-a * np.cos(polar)[:, None], ring_radius * np.cos(angle),
+                                        ring_radius * np.sin(angle)), axis=-1)
     stagger = 2 * (np.arange(rings) % 2)
     ring_vertices = np.stack([ring[k::4] for ring, k in zip(grid[1::2], stagger)])
     vertices = np.concatenate([[[-a, 0.0, 0.0]], ring_vertices.reshape(-1, 3), [[a, 0.0, 0.0]]])
