@@ -218,7 +218,7 @@ videos: []
 # first `cells` of the default-condition population and every video above, each from the
 # same tip-first start a given gap from the wall, without a surface force.
 population_runs:
-  cells: 32  # about 13 500 CPU-seconds (README); config/population_all.yaml runs all 126
+  cells: 4  # the paper run's sample (README); population_sample.yaml runs 32, population_all.yaml all 126
   approach: {theta_over_pi: 0.35, start_gap: 0.5, beats: 60, steps_per_beat: 20}
   mesh:
     band_length_per_bend_radius: 0.75
