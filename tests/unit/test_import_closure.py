@@ -1,8 +1,10 @@
 """The import closure of a script within the package, on a small package made for the test."""
 
+import hashlib
+
 import pytest
 
-from leishsim.import_closure import import_closure
+from leishsim.import_closure import closure_sha256, import_closure
 
 
 @pytest.fixture
@@ -49,3 +51,15 @@ def test_other_packages_and_unused_modules_are_left_out(package, tmp_path):
 def test_a_relative_import_outside_the_package_is_an_error(package, tmp_path):
     with pytest.raises(ValueError, match="relative import outside"):
         closure(package, "from . import b\n", tmp_path)
+
+
+def test_the_code_of_a_script_is_the_hash_of_each_file_of_its_closure_and_changes_with_one(package, tmp_path):
+    script = tmp_path / "script.py"
+    script.write_text("import leishsim.b\n")
+    code = closure_sha256(script, package, tmp_path)
+    assert code == {"leishsim/__init__.py": hashlib.sha256(b"").hexdigest(),
+                    "leishsim/b.py": hashlib.sha256(b"import os\n").hexdigest()}
+    (package / "c.py").write_text("# not imported\n")
+    assert closure_sha256(script, package, tmp_path) == code
+    (package / "b.py").write_text("import os  # edited\n")
+    assert closure_sha256(script, package, tmp_path)["leishsim/b.py"] != code["leishsim/b.py"]

@@ -1,6 +1,7 @@
 """The workflow end to end: the quick configuration in a temporary copy of the repository,
 a second dry run with nothing to do, config validation before any job, and the linter."""
 
+import hashlib
 import json
 import os
 import re
@@ -16,8 +17,9 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from leishsim.import_closure import closure_sha256
 
-from conftest import BATCH_RULES, REPO, TEX_TOOLS, codec_of, copy_workflow, job_counts, path_without, requires_tex, snakemake
+from conftest import REPO, TEX_TOOLS, codec_of, copy_workflow, job_counts, path_without, requires_tex, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -297,37 +299,25 @@ print(json.dumps(result))
             for script, files in json.loads(run.stdout.splitlines()[-1]).items()}
 
 
-def test_every_rule_lists_exactly_the_package_modules_its_script_imports(tmp_path):
-    """Each job's inputs within the package are the files its script imports, directly or
-    through other package modules: every rule, the PDF and a user's video included."""
-    video = tmp_path / "own.avi"
-    video.write_bytes(b"")  # the dry run needs only its existence
-    own = tmp_path / "own.yaml"
-    own.write_text(yaml.safe_dump({"videos": [{"name": "own", "path": str(video), "fps": 200.0, "um_per_px": 0.2,
-                                               "condition": "x"}]}))
-    root = copy_workflow(tmp_path / "workflow")
-    run = snakemake("all", "results/paper/ms.pdf", "results/tables/user_videos.csv", "-n", "--configfile",
-                    "config/quick.yaml", str(own), cwd=root)
-    assert run.returncode == 0, run.stderr[-4000:]
-    scripts = {}
+def test_every_rule_is_given_the_code_of_exactly_the_package_modules_its_script_imports():
+    """Each rule's ``code`` parameter holds the SHA-256 of every package file its script imports,
+    directly or through other package modules, and of no other (every rule with a script: the
+    PDF's, the loop-made video batches' and the users' videos' included); the closure is checked
+    against the modules Python loads when it runs the script's imports."""
+    scripts = set()
     for smk in (REPO / "workflow" / "rules").glob("*.smk"):
-        text = smk.read_text()
-        for name, script in re.findall(r'^rule (\w+):\n(?:(?!rule ).*\n)*?    script:\n\s+"\.\./scripts/(\w+\.py)"',
-                                       text, re.MULTILINE):
-            scripts[name] = REPO / "workflow" / "scripts" / script
-        # the rules made in a loop, one per batch (BATCH_RULES): by their family
-        for name, script in re.findall(r'^ +rule:\n +name:\n +f"(\w+?)_\{condition\}_\{batch:03d\}"\n'
-                                       r'(?:(?! +rule:).*\n)*? +script:\n\s+"\.\./scripts/(\w+\.py)"',
-                                       text, re.MULTILINE):
-            scripts[name] = REPO / "workflow" / "scripts" / script
-    imported = _imported_package_files(sorted(set(scripts.values())))
-    jobs = re.findall(r"^rule (\w+):\n    input: (.*)$", run.stdout, re.MULTILINE)
-    jobs = [(BATCH_RULES.match(name).group(1) if BATCH_RULES.match(name) else name, inputs)
-            for name, inputs in jobs if name != "all"]
-    assert {name for name, _ in jobs} == set(scripts)
-    for name, inputs in jobs:
-        listed = {path for path in inputs.split(", ") if path.startswith("workflow/leishsim/")}
-        assert listed == imported[str(scripts[name])], name
+        for block in re.split(r"^(?= *rule\b)", smk.read_text(), flags=re.MULTILINE):
+            script = re.search(r'^ +script:\n\s+"\.\./scripts/(\w+\.py)"', block, re.MULTILINE)
+            if script:
+                assert re.findall(r'\bcode=script_code\("(\w+\.py)"\)', block) == [script.group(1)], \
+                    f"{smk.name}: {block.splitlines()[0]}"
+                scripts.add(REPO / "workflow" / "scripts" / script.group(1))
+    assert len(scripts) > 30
+    imported = _imported_package_files(sorted(scripts))
+    for script in scripts:
+        code = closure_sha256(script, REPO / "workflow" / "leishsim", REPO)
+        assert set(code) == imported[str(script)], script.name
+        assert all(digest == hashlib.sha256((REPO / path).read_bytes()).hexdigest() for path, digest in code.items())
 
 
 def config_error(tmp_path, overrides):
@@ -554,18 +544,25 @@ def test_the_readmes_recovery_recipes_keep_the_users_config_and_targets():
     assert all(command.endswith("-- all") for command in commands if "--unlock" not in command), commands
 
 
-def test_the_readmes_cluster_command_plans_one_job_per_cell_of_the_whole_population():
-    """README "Each tracked cell as itself": every cell of the paper's population through the
-    SLURM profile, one population_cell job each (a dry run: no cluster needed)."""
+@pytest.mark.parametrize("command_start, config_file", [
+    ("snakemake --profile config/profiles/slurm", "config/population_all.yaml"),
+    ("snakemake --cores 2 --configfile config/population_sample.yaml", "config/population_sample.yaml"),
+])
+def test_the_readmes_population_commands_plan_one_job_per_cell_of_their_sample(command_start, config_file):
+    """README "Each tracked cell as itself": the 32-cell sample on one machine and every cell of
+    the paper's population through the SLURM profile, one population_cell job for each cell of
+    the config file's ``population_runs.cells`` (a dry run: no cluster needed)."""
     readme = (REPO / "README.md").read_text()
     section = readme.split("## Each tracked cell as itself")[1].split("\n## ")[0]
-    command = re.search(r"```bash\n\s*(snakemake --profile config/profiles/slurm .*?)\n\s*```", section, re.DOTALL)
+    command = re.search(r"```bash\n\s*(" + re.escape(command_start) + r" .*?)\n\s*```", section, re.DOTALL)
     assert command, section
     arguments = command.group(1).replace("\\\n", " ").split()[1:]
-    assert "--configfile" in arguments and "config/population_all.yaml" in arguments, arguments
-    run = snakemake(*arguments, "-n", cwd=REPO)
+    assert "--configfile" in arguments and config_file in arguments, arguments
+    run = snakemake("-n", *arguments, cwd=REPO)  # before any "--" that ends the options
     assert run.returncode == 0, run.stderr[-4000:]
     cells = re.findall(r"^rule population_cell:\n(?:    .*\n)*?    wildcards: source=(\w+), cell=(\w+)$", run.stdout,
                        re.MULTILINE)
-    population = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["video"]["population"]
-    assert sorted(cells) == [("default", f"cell_{k:03d}") for k in range(population)]
+    sample = yaml.safe_load((REPO / config_file).read_text())["population_runs"]["cells"]
+    if config_file == "config/population_all.yaml":
+        assert sample == yaml.safe_load((REPO / "config" / "config.yaml").read_text())["video"]["population"]
+    assert sorted(cells) == [("default", f"cell_{k:03d}") for k in range(sample)]

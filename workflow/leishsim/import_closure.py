@@ -1,8 +1,9 @@
 """The package modules a Python file depends on: its import closure within ``leishsim``.
 
-The workflow lists, as inputs of each rule, the package sources its script imports,
-directly or through other package modules, so that editing a module reruns exactly the
-rules whose results it can change (``workflow/rules/common.smk``). The closure is read
+The workflow gives each rule, as a parameter, the SHA-256 of every package source its
+script imports, directly or through other package modules (:func:`closure_sha256`), so
+that editing a module reruns exactly the rules whose results it can change (Snakemake
+reruns a job whose parameters changed; ``workflow/rules/common.smk``). The closure is read
 from the source text with :mod:`ast`, nothing is imported or executed:
 
 - ``import leishsim.a.b`` and ``from leishsim.a.b import name`` depend on ``leishsim/a/b``
@@ -16,6 +17,7 @@ from the source text with :mod:`ast`, nothing is imported or executed:
 """
 
 import ast
+import hashlib
 from functools import lru_cache
 from pathlib import Path
 
@@ -95,3 +97,11 @@ def import_closure(path, package_root):
                     closure.add(found)
                     pending.append((found, prefix))
     return sorted(closure)
+
+
+def closure_sha256(path, package_root, relative_to):
+    """{file of :func:`import_closure`, as a path relative to ``relative_to``: SHA-256 of its
+    bytes}, in the closure's order: the identity of the code that running ``path`` executes.
+    """
+    return {str(Path(source).relative_to(relative_to)): hashlib.sha256(Path(source).read_bytes()).hexdigest()
+            for source in import_closure(path, package_root)}

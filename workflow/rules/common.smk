@@ -1,5 +1,5 @@
-# Shared by every rules file: the job environment and the package sources that each
-# rule lists as inputs, so that editing a module reruns exactly what depends on it.
+# Shared by every rules file: the job environment and the identity of the package sources
+# that each rule's script runs, so that editing a module reruns exactly what depends on it.
 import os
 import re
 from pathlib import Path
@@ -8,7 +8,7 @@ from leishsim.analysis.phase_plane import FIELD_KEYS, grid_problem, plane_swimme
 from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
 from leishsim.analysis.runs import run_swimmer, start_problem
 from leishsim.config_errors import config_value_message
-from leishsim.import_closure import import_closure
+from leishsim.import_closure import closure_sha256
 from leishsim.io import run_table_path
 
 REPOSITORY = Path(workflow.basedir)
@@ -28,12 +28,14 @@ os.environ.update(
 os.environ.setdefault("NUMBA_CACHE_DIR", str(REPOSITORY / ".cache" / "numba"))
 
 
-def script_sources(script):
-    """The package files that the rule's script (a file of workflow/scripts/) imports,
-    directly or through other package modules, as paths relative to the repository:
-    computed from the source text when the workflow is parsed, never kept by hand."""
-    closure = import_closure(REPOSITORY / "workflow" / "scripts" / script, PACKAGE)
-    return [str(path.relative_to(REPOSITORY)) for path in closure]
+def script_code(script):
+    """{package file that the rule's script (a file of workflow/scripts/) imports, directly or
+    through other package modules, relative to the repository: its SHA-256}, computed from
+    the source text when the workflow is parsed, never kept by hand. A parameter rather
+    than inputs: Snakemake reruns a job whose parameters changed, and a pass of its scheduler
+    looks up every input of every job ready to run, which with some thirty sources a job
+    took a quarter of a core through the paper run."""
+    return closure_sha256(REPOSITORY / "workflow" / "scripts" / script, PACKAGE, REPOSITORY)
 
 
 # Report categories (snakemake --report): the study's sections, in its order.

@@ -2,11 +2,10 @@
 
 
 rule drag_difference:
-    input:
-        sources=script_sources("drag_difference.py"),
     output:
         "results/drag/drag_difference.parquet",
     params:
+        code=script_code("drag_difference.py"),
         swimmer=config["swimmer"],
         table=config["drag_difference"],
     threads: 2
@@ -23,7 +22,6 @@ rule drag_difference:
 rule drag_difference_table:
     input:
         drag=rules.drag_difference.output[0],
-        sources=script_sources("drag_difference_table.py"),
     output:
         csv=report(
             "results/tables/drag_difference.csv",
@@ -36,6 +34,8 @@ rule drag_difference_table:
             category=RESULTS_ALIGNMENT,
         ),
         tex="results/tables/drag_difference.tex",
+    params:
+        code=script_code("drag_difference_table.py"),
     log:
         "results/logs/drag_difference_table.log",
     conda:
@@ -46,11 +46,10 @@ rule drag_difference_table:
 
 # The study's Figs. 3 and 5: the configuration (h, θ), and the two halves' axial drag there.
 rule drag_illustration:
-    input:
-        sources=script_sources("drag_illustration.py"),
     output:
         "results/drag/cumulative_axial_drag.parquet",
     params:
+        code=script_code("drag_illustration.py"),
         swimmer=config["swimmer"],
         configuration=config["figures"]["configuration"],
     threads: 2
@@ -68,13 +67,14 @@ rule configuration_figure:
     input:
         drag=rules.drag_illustration.output[0],
         mesh=rules.virtual_promastigote_mesh.output[0],
-        sources=script_sources("configuration_figure.py"),
     output:
         report(
             "results/figures/configuration_and_drag.pdf",
             caption="../report/configuration_and_drag.rst",
             category=METHODS_SWIMMER,
         ),
+    params:
+        code=script_code("configuration_figure.py"),
     log:
         "results/logs/configuration_figure.log",
     conda:

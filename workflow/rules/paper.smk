@@ -18,7 +18,6 @@ rule findings_table:
         drag=rules.drag_difference_table.output.csv,
         drag_comparison=rules.drag_difference_table.output.comparison,
         sweep_ends=rules.long_time_summary.output.sweep_ends,
-        sources=script_sources("findings_table.py"),
     output:
         csv=report(
             "results/tables/findings.csv",
@@ -27,6 +26,7 @@ rule findings_table:
         ),
         tex="results/tables/findings.tex",
     params:
+        code=script_code("findings_table.py"),
         alignment_runs=ALIGNMENT_RATES["runs"],
     log:
         "results/logs/findings_table.log",
@@ -72,10 +72,10 @@ PAPER_FIGURES = [
 rule paper_values:
     input:
         tables=[path for path, _ in PAPER_TABLES.values()],
-        sources=script_sources("paper_values.py"),
     output:
         "results/paper/values.tex",
     params:
+        code=script_code("paper_values.py"),
         names=list(PAPER_TABLES),
         row_keys=[keys for _, keys in PAPER_TABLES.values()],
         config={"swimmer": config["swimmer"], "beat": config["beat"], "population_runs": POPULATION_RUNS,
@@ -100,9 +100,10 @@ rule manuscript:
             rules.long_time_summary.output.tex,
             rules.findings_table.output.tex,
         ],
-        sources=script_sources("manuscript.py"),
     output:
         "results/paper/ms.pdf",
+    params:
+        code=script_code("manuscript.py"),
     log:
         "results/logs/manuscript.log",
     conda:

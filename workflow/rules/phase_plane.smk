@@ -10,13 +10,12 @@ wildcard_constraints:
 
 
 rule phase_plane_chunk:
-    input:
-        sources=script_sources("phase_plane_chunk.py"),
     output:
         "results/phase_planes/{plane}/chunk_{chunk}.parquet",
     wildcard_constraints:
         plane=COMPUTED_PLANE_PATTERN,
     params:
+        code=script_code("phase_plane_chunk.py"),
         swimmer=config["swimmer"],
         beat=config["beat"],
         plane=lambda wildcards: plane_grid(wildcards.plane),
@@ -37,11 +36,12 @@ rule phase_plane_chunk:
 rule phase_plane_field:
     input:
         chunks=phase_plane_chunks,
-        sources=script_sources("phase_plane_field.py"),
     output:
         "results/phase_planes/{plane}.parquet",
     wildcard_constraints:
         plane=COMPUTED_PLANE_PATTERN,
+    params:
+        code=script_code("phase_plane_field.py"),
     log:
         "results/logs/phase_planes/{plane}.log",
     conda:
@@ -53,12 +53,12 @@ rule phase_plane_field:
 rule phase_plane_time_reversed:
     input:
         source=lambda wildcards: rules.phase_plane_field.output[0].format(plane=REVERSED_PLANES[wildcards.plane]),
-        sources=script_sources("phase_plane_time_reversed.py"),
     output:
         "results/phase_planes/{plane}.parquet",
     wildcard_constraints:
         plane=REVERSED_PLANE_PATTERN,
     params:
+        code=script_code("phase_plane_time_reversed.py"),
         plane=lambda wildcards: plane_grid(wildcards.plane),
         source=lambda wildcards: REVERSED_PLANES[wildcards.plane],
     log:
@@ -72,11 +72,11 @@ rule phase_plane_time_reversed:
 rule phase_portrait:
     input:
         field=rules.phase_plane_field.output[0],
-        sources=script_sources("phase_portrait.py"),
     output:
         trajectories="results/phase_planes/{plane}_trajectories.parquet",
         fixed_points="results/phase_planes/{plane}_fixed_points.parquet",
     params:
+        code=script_code("phase_portrait.py"),
         starts=lambda wildcards: PHASE_PLANES[wildcards.plane]["starts"],
         duration=config["phase_planes"]["trajectory_duration"],
         step=config["phase_planes"]["trajectory_step"],
@@ -93,7 +93,6 @@ rule phase_plane_figure:
         field=rules.phase_plane_field.output[0],
         trajectories=rules.phase_portrait.output.trajectories,
         fixed_points=rules.phase_portrait.output.fixed_points,
-        sources=script_sources("phase_plane_figure.py"),
     output:
         report(
             "results/figures/phase_plane_{plane}.pdf",
@@ -102,6 +101,7 @@ rule phase_plane_figure:
             labels={"plane": "{plane}"},
         ),
     params:
+        code=script_code("phase_plane_figure.py"),
         title=lambda wildcards: PHASE_PLANES[wildcards.plane]["title"],
     log:
         "results/logs/phase_planes/{plane}_figure.log",
@@ -116,7 +116,6 @@ rule phase_plane_summary:
         fields=expand(rules.phase_plane_field.output[0], plane=PHASE_PLANES),
         trajectories=expand(rules.phase_portrait.output.trajectories, plane=PHASE_PLANES),
         fixed_points=expand(rules.phase_portrait.output.fixed_points, plane=PHASE_PLANES),
-        sources=script_sources("phase_plane_summary.py"),
     output:
         report(
             "results/tables/phase_planes.csv",
@@ -124,6 +123,7 @@ rule phase_plane_summary:
             category=RESULTS_NO_FORCE,
         ),
     params:
+        code=script_code("phase_plane_summary.py"),
         planes=list(PHASE_PLANES),
     log:
         "results/logs/phase_planes/summary.log",

@@ -10,11 +10,11 @@ wildcard_constraints:
 rule population_cell:
     input:
         beat=tracking_file("{source}", "{cell}", "beat"),
-        sources=script_sources("population_cell.py"),
     output:
         row="results/population/{source}/{cell}.parquet",
         trajectory="results/trajectories/population/{source}/{cell}.parquet",
     params:
+        code=script_code("population_cell.py"),
         approach=POPULATION_RUNS["approach"],
         mesh=POPULATION_RUNS["mesh"],
         swimmer=config["swimmer"],
@@ -34,7 +34,6 @@ rule population_cell:
 rule population_behaviour_table:
     input:
         rows=[f"results/population/{source}/{cell}.parquet" for source, cell in population_sample()],
-        sources=script_sources("population_behaviour_table.py"),
     output:
         table=report(
             "results/tables/population_behaviour.csv",
@@ -42,6 +41,8 @@ rule population_behaviour_table:
             category=RESULTS_POPULATION,
         ),
         summary="results/tables/population_summary.csv",
+    params:
+        code=script_code("population_behaviour_table.py"),
     log:
         "results/logs/population/population_behaviour_table.log",
     conda:
@@ -54,13 +55,14 @@ rule population_behaviour_figure:
     input:
         table=rules.population_behaviour_table.output.table,
         summary=rules.population_behaviour_table.output.summary,
-        sources=script_sources("population_behaviour_figure.py"),
     output:
         report(
             "results/figures/population_behaviour.pdf",
             caption="../report/population_behaviour_figure.rst",
             category=RESULTS_POPULATION,
         ),
+    params:
+        code=script_code("population_behaviour_figure.py"),
     log:
         "results/logs/population/population_behaviour_figure.log",
     conda:

@@ -7,11 +7,10 @@ wildcard_constraints:
 
 
 rule sweep_member:
-    input:
-        sources=script_sources("long_time_run.py"),
     output:
         run_table_path("{sweep}/{member}"),
     params:
+        code=script_code("long_time_run.py"),
         swimmer=config["swimmer"],
         beat=config["beat"],
         run=lambda wildcards: SWEEP_RUNS[wildcards.sweep][int(wildcards.member)].as_config(),
@@ -31,7 +30,6 @@ rule sweep_member:
 rule sweep_figure:
     input:
         members=lambda wildcards: sweep_members(wildcards.sweep),
-        sources=script_sources("sweep_figure.py"),
     output:
         report(
             "results/figures/sweep_{sweep}.pdf",
@@ -40,6 +38,7 @@ rule sweep_figure:
             labels={"sweep": "{sweep}"},
         ),
     params:
+        code=script_code("sweep_figure.py"),
         parameter=lambda wildcards: SWEEPS[wildcards.sweep]["parameter"],
         plot=lambda wildcards: SWEEPS[wildcards.sweep]["plot"],
     log:

@@ -2,11 +2,10 @@
 
 
 rule virtual_promastigote_mesh:
-    input:
-        sources=script_sources("virtual_promastigote_mesh.py"),
     output:
         "results/meshes/virtual_promastigote.parquet",
     params:
+        code=script_code("virtual_promastigote_mesh.py"),
         swimmer=config["swimmer"],
     log:
         "results/logs/virtual_promastigote_mesh.log",
@@ -19,7 +18,6 @@ rule virtual_promastigote_mesh:
 rule virtual_promastigote_figure:
     input:
         mesh=rules.virtual_promastigote_mesh.output[0],
-        sources=script_sources("virtual_promastigote_figure.py"),
     output:
         report(
             "results/figures/virtual_promastigote.png",
@@ -27,6 +25,7 @@ rule virtual_promastigote_figure:
             category=METHODS_SWIMMER,
         ),
     params:
+        code=script_code("virtual_promastigote_figure.py"),
         dpi=config["figures"]["dpi"],
     log:
         "results/logs/virtual_promastigote_figure.log",

@@ -2,11 +2,10 @@
 
 
 rule free_swimming:
-    input:
-        sources=script_sources("free_swimming.py"),
     output:
         "results/trajectories/free_swimming.parquet",
     params:
+        code=script_code("free_swimming.py"),
         swimmer=config["swimmer"],
         beat=config["beat"],
         run=config["free_swimming"],
@@ -24,7 +23,6 @@ rule free_swimming:
 rule free_swimming_movie:
     input:
         trajectory=rules.free_swimming.output[0],
-        sources=script_sources("trajectory_movie.py"),
     output:
         report(
             "results/movies/free_swimming.webm",
@@ -32,6 +30,7 @@ rule free_swimming_movie:
             category=METHODS_SWIMMER,
         ),
     params:
+        code=script_code("trajectory_movie.py"),
         fps=config["free_swimming"]["movie_fps"],
         wall=False,
     log:
@@ -51,11 +50,10 @@ wildcard_constraints:
 
 
 rule long_time_run:
-    input:
-        sources=script_sources("long_time_run.py"),
     output:
         run_table_path("{run}"),
     params:
+        code=script_code("long_time_run.py"),
         swimmer=config["swimmer"],
         beat=config["beat"],
         run=lambda wildcards: LONG_TIME_RUNS[wildcards.run].as_config(),
@@ -81,13 +79,13 @@ ruleorder: run_prefix > sweep_member
 rule run_prefix:
     input:
         source=prefix_source,
-        sources=script_sources("run_prefix.py"),
     output:
         "results/{folder}/{prefix}.parquet",
     wildcard_constraints:
         folder="trajectories|sweeps",
         prefix=PREFIX_PATTERN,
     params:
+        code=script_code("run_prefix.py"),
         swimmer=config["swimmer"],
         beat=config["beat"],
         run=lambda wildcards: RUN_SPECS[wildcards.prefix].as_config(),
@@ -103,7 +101,6 @@ rule run_prefix:
 rule long_time_movie:
     input:
         trajectory=rules.long_time_run.output[0],
-        sources=script_sources("trajectory_movie.py"),
     output:
         report(
             "results/movies/{run}.webm",
@@ -112,6 +109,7 @@ rule long_time_movie:
             labels={"run": "{run}"},
         ),
     params:
+        code=script_code("trajectory_movie.py"),
         fps=config["long_time"]["movie_fps"],
         wall=True,
     log:
@@ -125,7 +123,6 @@ rule long_time_movie:
 rule long_time_figure:
     input:
         runs=long_time_runs(config["long_time"]["trajectory_figure"]),
-        sources=script_sources("long_time_figure.py"),
     output:
         report(
             "results/figures/long_time_trajectory.pdf",
@@ -133,6 +130,7 @@ rule long_time_figure:
             category=RESULTS_FORCE,
         ),
     params:
+        code=script_code("long_time_figure.py"),
         names=config["long_time"]["trajectory_figure"],
     log:
         "results/logs/trajectories/long_time_figure.log",
@@ -143,11 +141,10 @@ rule long_time_figure:
 
 
 rule beat_plane_roll_rates:
-    input:
-        sources=script_sources("beat_plane_roll_rates.py"),
     output:
         "results/trajectories/beat_plane_roll_rates.parquet",
     params:
+        code=script_code("beat_plane_roll_rates.py"),
         swimmer=config["swimmer"],
         beat=config["beat"],
         runs={name: spec.as_config() for name, spec in long_time_specs(ALIGNMENT_RATES["runs"]).items()},
@@ -169,7 +166,6 @@ rule beat_plane_alignment_figure:
     input:
         runs=long_time_runs(config["long_time"]["alignment_figure"]),
         rates=rules.beat_plane_roll_rates.output[0],
-        sources=script_sources("beat_plane_alignment_figure.py"),
     output:
         report(
             "results/figures/beat_plane_alignment.pdf",
@@ -177,6 +173,7 @@ rule beat_plane_alignment_figure:
             category=RESULTS_ALIGNMENT,
         ),
     params:
+        code=script_code("beat_plane_alignment_figure.py"),
         names=config["long_time"]["alignment_figure"],
     log:
         "results/logs/trajectories/beat_plane_alignment_figure.log",
@@ -189,7 +186,6 @@ rule beat_plane_alignment_figure:
 rule pusher_near_wall_figure:
     input:
         runs=long_time_runs(config["long_time"]["pusher_figure"]),
-        sources=script_sources("pusher_near_wall_figure.py"),
     output:
         report(
             "results/figures/pusher_near_wall.pdf",
@@ -197,6 +193,7 @@ rule pusher_near_wall_figure:
             category=RESULTS_FORCE,
         ),
     params:
+        code=script_code("pusher_near_wall_figure.py"),
         names=config["long_time"]["pusher_figure"],
     log:
         "results/logs/trajectories/pusher_near_wall_figure.log",
@@ -211,7 +208,6 @@ rule long_time_summary:
         runs=long_time_runs(LONG_TIME_RUNS),
         sweeps=[member for sweep in SWEEPS for member in sweep_members(sweep)],
         step_check=long_time_runs([name for check in STEP_CHECKS for name in check.values()]),
-        sources=script_sources("long_time_summary.py"),
     output:
         csv=report(
             "results/tables/long_time.csv",
@@ -230,6 +226,7 @@ rule long_time_summary:
             category=APPENDIX_MORPHOLOGY,
         ),
     params:
+        code=script_code("long_time_summary.py"),
         names=[*LONG_TIME_RUNS, *(name for sweep in SWEEPS for name in sweep_member_names(sweep))],
         sweep_parameters={sweep: settings["parameter"] for sweep, settings in SWEEPS.items()},
         step_checks=STEP_CHECKS,

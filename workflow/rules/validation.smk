@@ -3,11 +3,10 @@
 
 
 rule solver_validation:
-    input:
-        sources=script_sources("solver_validation.py"),
     output:
         "results/validation/solver_cases.parquet",
     params:
+        code=script_code("solver_validation.py"),
         validation=config["validation"],
     threads: 2
     log:
@@ -21,11 +20,10 @@ rule solver_validation:
 
 
 rule solver_convergence:
-    input:
-        sources=script_sources("solver_convergence.py"),
     output:
         "results/validation/solver_convergence.parquet",
     params:
+        code=script_code("solver_convergence.py"),
         levels=config["validation"]["convergence_subdivisions"],
     threads: 2
     log:
@@ -41,13 +39,14 @@ rule solver_convergence:
 rule solver_validation_table:
     input:
         cases=rules.solver_validation.output[0],
-        sources=script_sources("solver_validation_table.py"),
     output:
         report(
             "results/tables/solver_validation.csv",
             caption="../report/solver_validation.rst",
             category=METHODS_SWIMMER,
         ),
+    params:
+        code=script_code("solver_validation_table.py"),
     log:
         "results/logs/solver_validation_table.log",
     conda:
@@ -59,7 +58,6 @@ rule solver_validation_table:
 rule solver_convergence_figure:
     input:
         convergence=rules.solver_convergence.output[0],
-        sources=script_sources("solver_convergence_figure.py"),
     output:
         report(
             "results/figures/solver_convergence.png",
@@ -67,6 +65,7 @@ rule solver_convergence_figure:
             category=METHODS_SWIMMER,
         ),
     params:
+        code=script_code("solver_convergence_figure.py"),
         dpi=config["figures"]["dpi"],
     log:
         "results/logs/solver_convergence_figure.log",
@@ -86,11 +85,10 @@ wildcard_constraints:
 
 
 rule near_contact_configuration:
-    input:
-        sources=script_sources("near_contact_configuration.py"),
     output:
         "results/validation/near_contact/{configuration}.parquet",
     params:
+        code=script_code("near_contact_configuration.py"),
         swimmer=config["swimmer"],
         beat=config["beat"],
         configuration=lambda wildcards: NEAR_CONTACT["configurations"][int(wildcards.configuration)],
@@ -116,7 +114,6 @@ rule near_contact_table:
             rules.near_contact_configuration.output[0],
             configuration=[f"{k:03d}" for k in range(len(NEAR_CONTACT["configurations"]))],
         ),
-        sources=script_sources("near_contact_table.py"),
     output:
         report(
             "results/tables/near_contact_convergence.csv",
@@ -124,6 +121,7 @@ rule near_contact_table:
             category=METHODS_SWIMMER,
         ),
     params:
+        code=script_code("near_contact_table.py"),
         tolerance=NEAR_CONTACT["tolerance"],
     log:
         "results/logs/validation/near_contact_table.log",

@@ -10,12 +10,11 @@ for condition in config["video"]["conditions"]:
         rule:
             name:
                 f"synthesise_videos_{condition}_{batch:03d}"
-            input:
-                sources=script_sources("synthesise_video.py"),
             output:
                 videos=[synthetic_video(condition, cell) for cell in cells],
                 truths=[synthetic_video(condition, cell, "truth") for cell in cells],
             params:
+                code=script_code("synthesise_video.py"),
                 video=config["video"],
                 condition=condition,
                 cells=cells,
@@ -34,11 +33,11 @@ for condition in config["video"]["conditions"]:
             input:
                 videos=[synthetic_video(condition, cell) for cell in cells],
                 truths=[synthetic_video(condition, cell, "truth") for cell in cells],
-                sources=script_sources("track_video.py"),
             output:
                 **{name: [tracking_file(condition, cell, product) for cell in cells]
                    for name, product in TRACKING_PRODUCTS.items()},
             params:
+                code=script_code("track_video.py"),
                 condition=condition,
                 names=cells,
             log:
@@ -54,10 +53,10 @@ for condition in config["video"]["conditions"]:
 rule track_user_video:
     input:
         videos=lambda wildcards: [USER_VIDEOS[wildcards.name]["path"]],
-        sources=script_sources("track_video.py"),
     output:
         **{name: [tracking_file("user", "{name}", product)] for name, product in TRACKING_PRODUCTS.items()},
     params:
+        code=script_code("track_video.py"),
         video=lambda wildcards: USER_VIDEOS[wildcards.name],
         names=lambda wildcards: [wildcards.name],
     log:
@@ -71,7 +70,6 @@ rule track_user_video:
 rule user_videos_table:
     input:
         tracked=[tracking_file("user", name, "beat") for name in USER_VIDEOS],
-        sources=script_sources("user_videos_table.py"),
     output:
         report(
             "results/tables/user_videos.csv",
@@ -79,6 +77,7 @@ rule user_videos_table:
             category=METHODS_VIDEO,
         ),
     params:
+        code=script_code("user_videos_table.py"),
         videos=config["videos"],
     log:
         "results/logs/user_videos_table.log",
@@ -91,7 +90,6 @@ rule user_videos_table:
 rule beat_parameters_table:
     input:
         tracked=tracked("default"),
-        sources=script_sources("beat_parameters_table.py"),
     output:
         csv=report(
             "results/tables/beat_parameters.csv",
@@ -99,6 +97,8 @@ rule beat_parameters_table:
             category=METHODS_VIDEO,
         ),
         tex="results/tables/beat_parameters.tex",
+    params:
+        code=script_code("beat_parameters_table.py"),
     log:
         "results/logs/beat_parameters_table.log",
     conda:
@@ -111,13 +111,14 @@ rule tracking_accuracy:
     input:
         tracked=[path for condition in config["video"]["conditions"] for path in tracked(condition)],
         truth=[path for condition in config["video"]["conditions"] for path in truths(condition)],
-        sources=script_sources("tracking_accuracy.py"),
     output:
         report(
             "results/tables/tracking_accuracy.csv",
             caption="../report/tracking_accuracy.rst",
             category=METHODS_VIDEO,
         ),
+    params:
+        code=script_code("tracking_accuracy.py"),
     log:
         "results/logs/tracking_accuracy.log",
     conda:
@@ -130,7 +131,6 @@ rule fourier_spectrum_figure:
     input:
         spectrum=tracking_file("default", FIGURE_CELLS["sample"], "spectrum"),
         beat=tracking_file("default", FIGURE_CELLS["sample"], "beat"),
-        sources=script_sources("fourier_spectrum_figure.py"),
     output:
         report(
             "results/figures/fourier_spectrum.png",
@@ -138,6 +138,7 @@ rule fourier_spectrum_figure:
             category=METHODS_VIDEO,
         ),
     params:
+        code=script_code("fourier_spectrum_figure.py"),
         dpi=config["figures"]["dpi"],
     log:
         "results/logs/fourier_spectrum_figure.log",
@@ -151,7 +152,6 @@ rule model_beat_figure:
     input:
         waveform=tracking_file("default", FIGURE_CELLS["sample"], "waveform"),
         fits=tracking_file("default", FIGURE_CELLS["sample"], "fits"),
-        sources=script_sources("model_beat_figure.py"),
     output:
         report(
             "results/figures/model_beat_vs_data.png",
@@ -159,6 +159,7 @@ rule model_beat_figure:
             category=METHODS_VIDEO,
         ),
     params:
+        code=script_code("model_beat_figure.py"),
         dpi=config["figures"]["dpi"],
     log:
         "results/logs/model_beat_figure.log",
@@ -171,7 +172,6 @@ rule model_beat_figure:
 rule video_frames_figure:
     input:
         confined=[synthetic_video("default", cell) for cell in FIGURE_CELLS["confined"]],
-        sources=script_sources("video_frames_figure.py"),
     output:
         report(
             "results/figures/video_frames.png",
@@ -179,6 +179,7 @@ rule video_frames_figure:
             category=METHODS_VIDEO,
         ),
     params:
+        code=script_code("video_frames_figure.py"),
         video=config["video"],
         dpi=config["figures"]["dpi"],
     log:

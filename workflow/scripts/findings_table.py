@@ -9,7 +9,7 @@ from leishsim.latex_tables import findings_tabular
 from leishsim.runtime import snakemake_job
 
 with snakemake_job(snakemake):  # noqa: F821 (injected by Snakemake)
-    tables = {name: pd.read_csv(path) for name, path in snakemake.input.items() if name != "sources"}
+    tables = {name: pd.read_csv(path) for name, path in snakemake.input.items()}
     table = findings_table(**tables, alignment_runs=snakemake.params.alignment_runs)
     print(table.to_string())
     table.to_csv(snakemake.output.csv, index=False)

@@ -3,13 +3,12 @@
 The state of :func:`~leishsim.dynamics.integrate.simulate` after an accepted step is all in
 the last row of its trajectory table (time, x0, the rotation Q, the gap), so a checkpoint is
 the table so far, written atomically with :func:`leishsim.io.write_table`. Its provenance
-holds the parameters of the run it belongs to (the run spec and a hash of the code that
+holds the parameters of the run it belongs to (the run spec and the hashes of the code that
 computes it): a checkpoint of other parameters is discarded, never resumed. A resumed
 trajectory is the uninterrupted one, row for row, because the stepping reads nothing but
 that state.
 """
 
-import hashlib
 import logging
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,14 +18,6 @@ import pandas as pd
 from leishsim.io import provenance, read_table, write_table
 
 log = logging.getLogger(__name__)
-
-
-def files_sha256(paths):
-    """SHA-256 of the contents of ``paths``, in the order given: the identity of the code."""
-    digest = hashlib.sha256()
-    for path in paths:
-        digest.update(Path(path).read_bytes())
-    return digest.hexdigest()
 
 
 @dataclass(frozen=True)
