@@ -2,6 +2,7 @@
 # that each rule's script runs, so that editing a module reruns exactly what depends on it.
 import os
 import re
+from functools import lru_cache
 from pathlib import Path
 
 from leishsim.analysis.phase_plane import FIELD_KEYS, grid_problem, plane_swimmer, theta_chunks, time_reversal_sources
@@ -28,6 +29,7 @@ os.environ.update(
 os.environ.setdefault("NUMBA_CACHE_DIR", str(REPOSITORY / ".cache" / "numba"))
 
 
+@lru_cache(maxsize=None)  # the video batches' rules ask for the same scripts' code dozens of times
 def script_code(script):
     """{package file that the rule's script (a file of workflow/scripts/) imports, directly or
     through other package modules, relative to the repository: its SHA-256}, computed from
