@@ -250,7 +250,7 @@ validation:
       - {mode: puller, theta_over_pi: 0.35, gap: 0.5}
       - {mode: pusher, theta_over_pi: 0.48, gap: 0.1}  # where the pusher runs pass closest
     flagellum_meshes: [[6, 25, 1], [12, 49, 2], [18, 73, 3], [24, 97, 4], [30, 121, 5]]
-    refined_quadrature: {near_factor: 2.0, max_depth: 9, far_factor: 8.0, joint_factor: 16.0}
+    refined_quadrature: {near_factor: 2.0, max_depth: 9, far_factor: 8.0, joint_factor: 16.0, image_far_factor: 16.0}
     n_phases: 8
     refine_below_gap: 0.05  # the phases that nearly touch; the others on the first three meshes
     tolerance: 0.01

@@ -5,6 +5,7 @@ import pytest
 
 from leishsim.geometry import capped_tube, ellipsoid, icosphere, merge
 from leishsim.stokes import assembly, reference
+from leishsim.stokes.surface_integrals import element_geometry
 
 
 @pytest.fixture(scope="module")
@@ -16,11 +17,34 @@ def body_and_flagellum():
     return merge(body, flagellum)
 
 
+def lowered(mesh, gap):
+    """``mesh`` moved along the wall normal until its lowest vertex is ``gap`` above the wall."""
+    return mesh.transformed(np.eye(3), (gap - mesh.vertices[:, 0].min(), 0.0, 0.0))
+
+
+@pytest.mark.parametrize("gap", [None, 0.02])
 @pytest.mark.parametrize("kernel", ["stokeslet", "wall_image", "blakelet"])
-def test_fast_assembly_matches_reference(body_and_flagellum, kernel):
-    fast = assembly.single_layer_matrix(body_and_flagellum, kernel=kernel)
-    slow = reference.single_layer_matrix(body_and_flagellum, kernel=kernel)
+def test_fast_assembly_matches_reference(body_and_flagellum, kernel, gap):
+    """As placed (the body 0.15 above the wall: the image on its own points everywhere) and
+    0.02 above it (the image on the Stokeslet's points near the wall, subdivided and Duffy)."""
+    mesh = body_and_flagellum if gap is None else lowered(body_and_flagellum, gap)
+    fast = assembly.single_layer_matrix(mesh, kernel=kernel)
+    slow = reference.single_layer_matrix(mesh, kernel=kernel)
     assert np.max(np.abs(fast - slow)) <= 1e-12 * np.max(np.abs(slow))
+
+
+def test_the_wall_image_takes_each_of_its_rules_on_the_lowered_cell(body_and_flagellum):
+    """The rules the twin test compares: every one of them taken by some pair of the image, the
+    Stokeslet's points (subdivision) included, at the gap of 0.02."""
+    mesh = lowered(body_and_flagellum, 0.02)
+    corners = element_geometry(mesh)[:, :3]
+    sizes = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
+    settings = assembly.DEFAULT_QUADRATURE
+    rules = assembly._pair_rules(1, np.ascontiguousarray(mesh.vertices), np.ascontiguousarray(mesh.faces, dtype=np.int64),
+                                 np.ascontiguousarray(corners.mean(axis=1)), sizes, settings["far_factor"],
+                                 settings["near_factor"], settings["joint_factor"], settings["joint_ratio"],
+                                 settings["image_far_factor"])
+    assert set(np.unique(rules)) == {assembly.FAR, assembly.REGULAR, assembly.REFINED}
 
 
 def test_uniform_traction_of_a_sphere_gives_its_translation():

@@ -214,7 +214,7 @@ def test_a_tube_bent_to_the_mesh_rules_limit_converges_with_elements_of_one_shap
 
 
 ACCURATE_QUADRATURE = {"near_factor": 3.0, "max_depth": 9, "duffy_points": 16, "far_factor": 12.0,
-                       "far_degree": 5, "joint_factor": 1e9}
+                       "far_degree": 5, "joint_factor": 1e9, "image_far_factor": 1e9}
 
 
 def test_opposite_sides_of_the_flagellum_do_not_spoil_the_quadrature():

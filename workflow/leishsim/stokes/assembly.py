@@ -40,15 +40,24 @@ the element's centroid:
   into four at its parametric edge midpoints, recursively to ``max_depth``; every other
   (sub-)element a symmetric Gauss rule, of lower degree for whole elements farther than
   ``far_factor`` × their size.
-- Wall image, with d* the distance from x_c* to the centroid: an element within
-  ``joint_factor`` × its size of x_c* (x_c and the element both close to the wall, on
-  the scale of the element) takes the Stokeslet's points, and on the element at x_c the
-  subdivision towards x_c* as well: there the two parts are large and nearly cancel
-  (the Blakelet vanishes on the wall), and on the same points their quadrature errors
-  cancel too (on a tube 0.01 and 0.003 above the wall, tests/validation/test_resistance.py,
-  the image integrated on points chosen by its own distance was measured 5 and 10 times
-  less accurate). Every farther element takes the far rule: at 10 sizes its error is far
-  below that of the Stokeslet's own far rule at 5.
+- Wall image, with d* the distance from x_c* to the centroid: where the two poles are close
+  on the scale of the element or of their distance from it, d* < ``joint_factor`` × size or
+  d* < ``joint_ratio`` × d, the element takes the Stokeslet's points (by d, as above), and
+  on the element at x_c the subdivision towards x_c* as well. There the two parts are large
+  and nearly cancel (the Blakelet vanishes on the wall), and on the same points so do their
+  quadrature errors: on a tube 0.003 above the wall (tests/validation/test_resistance.py)
+  the image on its own points wherever d* ≥ 2 sizes was 21 times less accurate than on the
+  Stokeslet's, 1.7e-3 against 8.0e-5, the far pairs of points near the wall (d* ≈ d, where
+  both parts take the far rule) included. Elsewhere the image, smooth on the scale of d*,
+  takes its own points: the rule of ``degree`` within ``image_far_factor`` × size of x_c*
+  and the far rule beyond (at 10 sizes its error is far below that of the Stokeslet's own
+  far rule at 5). Putting every element within 10 sizes of x_c* on the Stokeslet's points
+  instead (joint_factor = image_far_factor = 10) subdivides towards x_c for points several
+  sizes above the wall, at no gain: against a converged quadrature, on the paper's cell, the
+  rules here are as accurate, largest error 4.4e-5 in U and 2.4e-5 in Ω at the gaps of its
+  runs (0.02 to 0.5; 4.5e-5 and 2.8e-5 that way) and 1.1e-4 and 3.7e-4 at 0.004 above
+  contact (1.0e-4 and 3.8e-4), and the image takes a quarter less time
+  (tests/benchmarks/image_quadrature.py, 2026-12-24).
 
 How it runs: the rule of every pair is decided first (``_pair_rules``). The pairs on a
 whole-element Gauss rule, about 97 % of them for the study's cell, are integrated a block
@@ -71,9 +80,11 @@ from leishsim.stokes.surface_integrals import (compiled_array, element_geometry,
 #: Integration settings: Duffy with ``duffy_points``² points at the pole; subdivision
 #: while distance < ``near_factor`` × size, to ``max_depth``; the rule of ``degree``
 #: up to ``far_factor`` × size and of ``far_degree`` beyond; the wall image on the
-#: Stokeslet's points where its pole is nearer than ``joint_factor`` × size.
+#: Stokeslet's points where its pole is nearer than ``joint_factor`` × size, on the rule
+#: of ``degree`` up to ``image_far_factor`` × size and of ``far_degree`` beyond.
 DEFAULT_QUADRATURE = {"degree": 5, "far_degree": 2, "far_factor": 5.0, "duffy_points": 8,
-                      "near_factor": 1.0, "max_depth": 6, "joint_factor": 10.0}
+                      "near_factor": 1.0, "max_depth": 6, "joint_factor": 2.0, "joint_ratio": 1.5,
+                      "image_far_factor": 10.0}
 
 _STACK_SIZE = 64  # depth-first subdivision holds at most 1 + 3 · max_depth entries
 
@@ -209,7 +220,8 @@ _BLOCK = 32  # collocation points per pass of the vectorised loop: its sums stay
 
 
 @njit(cache=True, fastmath=False, error_model="numpy")
-def _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joint_factor):
+def _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joint_factor, joint_ratio,
+                image_far_factor):
     """The rule of every pair, shape (m, n) int8: element e, collocation point c."""
     n = nodes.shape[0]
     m = faces.shape[0]
@@ -220,21 +232,22 @@ def _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joi
         far = (far_factor * sizes[e]) ** 2
         regular = (near_factor * sizes[e]) ** 2
         joint = (joint_factor * sizes[e]) ** 2
+        image_far = (image_far_factor * sizes[e]) ** 2
         for c in range(n):
             lateral = (x[1, c] - z1) ** 2 + (x[2, c] - z2) ** 2
             direct = (x[0, c] - z0) ** 2 + lateral
-            rule = REFINED
-            if direct >= regular:
-                rule = REGULAR
-            if direct >= far:
+            mirrored = (x[0, c] + z0) ** 2 + lateral
+            if kind == 1 and mirrored >= joint and mirrored >= joint_ratio ** 2 * direct:
+                rule = FAR if mirrored >= image_far else REGULAR  # the image on its own points
+            elif c == faces[e, 0] or c == faces[e, 1] or c == faces[e, 2]:
+                rule = REFINED  # the element at x_c: Duffy
+            elif direct >= far:
                 rule = FAR
-            if kind == 1 and (x[0, c] + z0) ** 2 + lateral >= joint:
-                rule = FAR  # the wall image far from x_c* (see the module docstring)
+            elif direct >= regular:
+                rule = REGULAR
+            else:
+                rule = REFINED
             rules[e, c] = rule
-        for k in range(3):  # the element at x_c: Duffy, unless the image takes the far rule
-            c = faces[e, k]
-            if not (kind == 1 and (x[0, c] + z0) ** 2 + (x[1, c] - z1) ** 2 + (x[2, c] - z2) ** 2 >= joint):
-                rules[e, c] = REFINED
     return rules
 
 
@@ -285,17 +298,19 @@ def _add_rule_on_block(kind, x, rules, rule, points, samples, vertices, K, sums)
 
 _F1, _F2, _F3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
 _ASSEMBLE_SIGNATURE = _F2(types.int64, _F2, types.int64[:, ::1], _F3, _F2, _F1, _F2, _F1, _F2, _F1,
-                          types.float64, _F2, _F1, types.float64, types.int64, types.float64)
+                          types.float64, _F2, _F1, types.float64, types.int64, types.float64, types.float64,
+                          types.float64)
 
 
 # an explicit signature, the kernel chosen by number: compiled once and cached
 @njit(_ASSEMBLE_SIGNATURE, parallel=True, cache=True, fastmath=False, error_model="numpy")
 def _assemble(kind, nodes, faces, geometry, centres, sizes, bary, weights, uv, duffy_weights,
-              far_factor, far_bary, far_weights, near_factor, max_depth, joint_factor):
+              far_factor, far_bary, far_weights, near_factor, max_depth, joint_factor, joint_ratio, image_far_factor):
     n = nodes.shape[0]
     m = faces.shape[0]
     A = np.zeros((3 * n, 3 * n))
-    rules = _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joint_factor)
+    rules = _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joint_factor, joint_ratio,
+                        image_far_factor)
     far_points, far_samples = element_samples(geometry, far_bary, far_weights)
     points, samples = element_samples(geometry, bary, weights)
     # Pairs on a fixed rule, most of them: a block of collocation points at a time, the
@@ -360,14 +375,17 @@ def quadrature_arrays(quadrature=None):
         raise ValueError(f"quadrature max_depth must lie in [0, {(_STACK_SIZE - 1) // 3}]")
     if not settings["far_factor"] >= settings["near_factor"]:
         raise ValueError("quadrature far_factor must be at least near_factor")
-    if not settings["joint_factor"] >= settings["far_factor"]:
-        raise ValueError("quadrature joint_factor must be at least far_factor")
+    if not 0 < settings["joint_factor"] <= settings["image_far_factor"]:
+        raise ValueError("quadrature joint_factor must be positive and at most image_far_factor")
+    if not settings["joint_ratio"] >= 1:
+        raise ValueError("quadrature joint_ratio must be at least 1 (x_c* is never nearer an element than x_c)")
     bary, weights = triangle_rule(settings["degree"])
     far_bary, far_weights = triangle_rule(settings["far_degree"])
     uv, duffy_weights = duffy_rule(settings["duffy_points"])
     return (compiled_array(bary, np.float64), weights, compiled_array(uv, np.float64), duffy_weights,
             float(settings["far_factor"]), compiled_array(far_bary, np.float64), far_weights,
-            float(settings["near_factor"]), int(settings["max_depth"]), float(settings["joint_factor"]))
+            float(settings["near_factor"]), int(settings["max_depth"]), float(settings["joint_factor"]),
+            float(settings["joint_ratio"]), float(settings["image_far_factor"]))
 
 
 def single_layer_matrix(mesh, *, kernel, quadrature=None):

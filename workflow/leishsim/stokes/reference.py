@@ -129,7 +129,7 @@ def _near(g, p, poles, near_factor):
 def _element_points(g, p, singular, xc, image, depth, rules):
     """Quadrature points (ξ, η, weight) of one element by the same recursion as the fast code:
     refined while x_c (not on the part at x_c) or, with ``image``, x_c* is near."""
-    bary, weights, uv, duffy_weights, _, _, _, near_factor, max_depth, _ = rules
+    bary, weights, uv, duffy_weights, _, _, _, near_factor, max_depth, _, _, _ = rules
     poles = ([xc] if singular < 0 else []) + ([WALL_REFLECTION @ xc] if image else [])
     if depth < max_depth and _near(g, p, poles, near_factor):
         parts = [_element_points(g, child, singular if c == singular else -1, xc, image, depth + 1, rules)
@@ -147,7 +147,8 @@ def single_layer_matrix(mesh, *, kernel, quadrature=None):
                 + single_layer_matrix(mesh, kernel="wall_image", quadrature=quadrature))
     G = _REFERENCE_KERNELS[kernel]
     rules = quadrature_arrays(quadrature)
-    bary, weights, _, _, far_factor, far_bary, far_weights, near_factor, _, joint_factor = rules
+    (bary, weights, _, _, far_factor, far_bary, far_weights, near_factor, _, joint_factor, joint_ratio,
+     image_far_factor) = rules
     nodes = np.asarray(mesh.vertices, float)
     faces = np.asarray(mesh.faces)
     geometry = element_geometry(mesh)
@@ -166,13 +167,17 @@ def single_layer_matrix(mesh, *, kernel, quadrature=None):
         xc = nodes[c]
         distance = np.linalg.norm(centres - xc, axis=1)
         at_pole = np.any(faces == c, axis=1)
-        if kernel == "wall_image":
-            # the Stokeslet's points near x_c*, the far rule beyond joint_factor × size
-            far_from_image = np.linalg.norm(centres - WALL_REFLECTION @ xc, axis=1) >= joint_factor * sizes
-            distance = np.where(far_from_image, np.inf, distance)
-            at_pole &= ~far_from_image
         far = ~at_pole & (distance >= far_factor * sizes)
         middle = ~at_pole & (distance >= near_factor * sizes) & ~far
+        if kernel == "wall_image":
+            # the Stokeslet's points within joint_factor × size of x_c* or joint_ratio × the
+            # distance to x_c; elsewhere the image's own points: the rule of degree, and the far
+            # rule beyond image_far_factor × size
+            mirrored = np.linalg.norm(centres - WALL_REFLECTION @ xc, axis=1)
+            own = (mirrored >= joint_factor * sizes) & (mirrored >= joint_ratio * distance)
+            at_pole &= ~own
+            far = np.where(own, mirrored >= image_far_factor * sizes, far)
+            middle = np.where(own, ~far, middle)
         for selected, (positions, weighted_jacobians, shapes) in zip((far, middle), tiers):
             kernels = G(xc, positions[selected])  # (m_selected, q, 3, 3)
             contributions = np.einsum("eq,qa,eqij->eaij", weighted_jacobians[selected], shapes, kernels)
