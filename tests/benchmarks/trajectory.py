@@ -36,15 +36,15 @@ RUNS = {
 STEPS_PER_BEAT = 20  # config/config.yaml, long_time.steps_per_beat
 
 
-class CountedVelocity:
-    """The integrator's instantaneous velocity, counting its calls (the solves)."""
+class CountedSolve:
+    """The integrator's instantaneous solve, counting its calls."""
 
-    def __init__(self, velocity):
-        self.velocity, self.calls = velocity, 0
+    def __init__(self, solve):
+        self.solve, self.calls = solve, 0
 
     def __call__(self, *args, **kwargs):
         self.calls += 1
-        return self.velocity(*args, **kwargs)
+        return self.solve(*args, **kwargs)
 
 
 def main(beats=2.0):
@@ -52,8 +52,8 @@ def main(beats=2.0):
     size = 3 * (len(morphology.body_mesh().vertices) + len(morphology.flagellum_mesh().vertices)) + 6
     swimmer = {"body_subdivisions": morphology.body_subdivisions}
     beat = {"amplitude": 0.18, "wavelength": 1.3, "frequency": 2.8, "mode": "puller"}
-    counted = CountedVelocity(integrate.instantaneous_velocity)
-    integrate.instantaneous_velocity = counted
+    counted = CountedSolve(integrate.instantaneous_solve)
+    integrate.instantaneous_solve = counted
     # compile and warm up outside the timing
     warm_up = RunSpec.from_config({**RUNS["bulk (h = 2, θ = π/2, no force)"], "beats": 0.05},
                                   steps_per_beat=STEPS_PER_BEAT)

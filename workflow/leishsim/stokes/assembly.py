@@ -56,8 +56,9 @@ the element's centroid:
   sizes above the wall, at no gain: against a converged quadrature, on the paper's cell, the
   rules here are as accurate, largest error 4.4e-5 in U and 2.4e-5 in Ω at the gaps of its
   runs (0.02 to 0.5; 4.5e-5 and 2.8e-5 that way) and 1.1e-4 and 3.7e-4 at 0.004 above
-  contact (1.0e-4 and 3.8e-4), and the image takes a quarter less time
-  (tests/benchmarks/image_quadrature.py, 2026-12-24).
+  contact (1.0e-4 and 3.8e-4), and the image takes a third less time at the runs' gaps
+  and a quarter less near contact (0.094 s against 0.145 s over eight configurations, and
+  0.117 s against 0.160 s; one thread, tests/benchmarks/image_quadrature.py, 2026-12-24).
 
 How it runs: the rule of every pair is decided first (``_pair_rules``). The pairs on a
 whole-element Gauss rule, about 97 % of them for the study's cell, are integrated a block
