@@ -18,6 +18,7 @@ first configuration of each gap. Run: python tests/benchmarks/image_quadrature.p
 """
 
 import time
+from pathlib import Path
 
 from yardstick import lu_seconds_default_threads, median_time, one_thread_like_a_job  # tests/benchmarks/
 
@@ -32,7 +33,7 @@ from leishsim.dynamics.velocity import instantaneous_solve, minimum_gap, phase_s
 from leishsim.stokes.assembly import single_layer_matrix  # noqa: E402
 from leishsim.swimmer.frames import rolled_orientation  # noqa: E402
 
-CONFIG = yaml.safe_load(open("config/config.yaml"))
+CONFIG = yaml.safe_load((Path(__file__).resolve().parents[2] / "config" / "config.yaml").read_text())
 SETTINGS = {
     "production": {},
     "joint everywhere": {"joint_factor": 10.0, "joint_ratio": 1.0, "image_far_factor": 10.0},

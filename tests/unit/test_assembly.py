@@ -5,7 +5,6 @@ import pytest
 
 from leishsim.geometry import capped_tube, ellipsoid, icosphere, merge
 from leishsim.stokes import assembly, reference
-from leishsim.stokes.surface_integrals import element_geometry
 
 
 @pytest.fixture(scope="module")
@@ -36,14 +35,7 @@ def test_fast_assembly_matches_reference(body_and_flagellum, kernel, gap):
 def test_the_wall_image_takes_each_of_its_rules_on_the_lowered_cell(body_and_flagellum):
     """The rules the twin test compares: every one of them taken by some pair of the image, the
     Stokeslet's points (subdivision) included, at the gap of 0.02."""
-    mesh = lowered(body_and_flagellum, 0.02)
-    corners = element_geometry(mesh)[:, :3]
-    sizes = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
-    settings = assembly.DEFAULT_QUADRATURE
-    rules = assembly._pair_rules(1, np.ascontiguousarray(mesh.vertices), np.ascontiguousarray(mesh.faces, dtype=np.int64),
-                                 np.ascontiguousarray(corners.mean(axis=1)), sizes, settings["far_factor"],
-                                 settings["near_factor"], settings["joint_factor"], settings["joint_ratio"],
-                                 settings["image_far_factor"])
+    rules = assembly.pair_rules(lowered(body_and_flagellum, 0.02), kernel="wall_image")
     assert set(np.unique(rules)) == {assembly.FAR, assembly.REGULAR, assembly.REFINED}
 
 

@@ -388,6 +388,9 @@ def _video(name):
      ["config key videos[].name = [\"mine\"]: given to more than one video", "a name of its own"]),
     ({"videos": [_video("..")]}, ["config key videos[0].name = \"..\"", "does not match"]),
     ({"videos": [_video("-")]}, ["config key videos[0].name = \"-\"", "does not match"]),
+    ({"validation": {"near_contact": {"refined_quadrature": {"joint_factor": 30.0}}}},
+     ["config key validation.near_contact.refined_quadrature = ", "joint_factor must be positive and at most "
+      "image_far_factor", "allowed: changes to {"]),
 ])
 def test_a_bad_config_value_is_refused_before_any_job(tmp_path, overrides, expected):
     """What a job would reject, or would run silently (a start in the wall, an angle of 1.7π,

@@ -11,6 +11,7 @@ from leishsim.analysis.runs import run_swimmer, start_problem
 from leishsim.config_errors import config_value_message
 from leishsim.import_closure import closure_sha256
 from leishsim.io import run_table_path
+from leishsim.stokes.assembly import DEFAULT_QUADRATURE, quadrature_arrays
 
 REPOSITORY = Path(workflow.basedir)
 PACKAGE = REPOSITORY / "workflow" / "leishsim"

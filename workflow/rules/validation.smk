@@ -78,6 +78,12 @@ rule solver_convergence_figure:
 # Near-contact accuracy (issue 17): the beat-averaged (ḣ, θ̇, ψ̇) just above the contact height
 # under refinement of the flagellum mesh and the near-wall quadrature, one job per configuration.
 NEAR_CONTACT = config["validation"]["near_contact"]
+try:  # the settings the assembly takes, refused here rather than in the study's jobs
+    quadrature_arrays(NEAR_CONTACT["refined_quadrature"])
+except ValueError as error:
+    raise ValueError(config_value_message("validation.near_contact.refined_quadrature",
+                                          NEAR_CONTACT["refined_quadrature"], str(error),
+                                          f"changes to {DEFAULT_QUADRATURE}")) from None
 
 
 wildcard_constraints:

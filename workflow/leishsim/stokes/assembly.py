@@ -234,11 +234,12 @@ def _pair_rules(kind, nodes, faces, centres, sizes, far_factor, near_factor, joi
         regular = (near_factor * sizes[e]) ** 2
         joint = (joint_factor * sizes[e]) ** 2
         image_far = (image_far_factor * sizes[e]) ** 2
+        ratio = joint_ratio ** 2
         for c in range(n):
             lateral = (x[1, c] - z1) ** 2 + (x[2, c] - z2) ** 2
             direct = (x[0, c] - z0) ** 2 + lateral
             mirrored = (x[0, c] + z0) ** 2 + lateral
-            if kind == 1 and mirrored >= joint and mirrored >= joint_ratio ** 2 * direct:
+            if kind == 1 and mirrored >= joint and mirrored >= ratio * direct:
                 rule = FAR if mirrored >= image_far else REGULAR  # the image on its own points
             elif c == faces[e, 0] or c == faces[e, 1] or c == faces[e, 2]:
                 rule = REFINED  # the element at x_c: Duffy
@@ -389,6 +390,27 @@ def quadrature_arrays(quadrature=None):
             float(settings["joint_ratio"]), float(settings["image_far_factor"]))
 
 
+def _compiled_mesh(mesh):
+    """(nodes (n, 3), faces (m, 3), geometry (m, 6, 3), centroids (m, 3), sizes (m,)) of ``mesh``
+    for the compiled loops: an element's size is the longest of the chords between its corners."""
+    geometry = element_geometry(mesh)
+    corners = geometry[:, :3]
+    centres = np.ascontiguousarray(corners.mean(axis=1))
+    sizes = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
+    return compiled_array(mesh.vertices, np.float64), compiled_array(mesh.faces, np.int64), geometry, centres, sizes
+
+
+def pair_rules(mesh, *, kernel, quadrature=None):
+    """The rule of every (element, collocation point) pair of ``mesh``, shape (m, n) int8:
+    :data:`FAR`, :data:`REGULAR` or :data:`REFINED` (module docstring); ``kernel`` is
+    "stokeslet" or "wall_image"."""
+    nodes, faces, _, centres, sizes = _compiled_mesh(mesh)
+    (_, _, _, _, far_factor, _, _, near_factor, _, joint_factor, joint_ratio,
+     image_far_factor) = quadrature_arrays(quadrature)
+    return _pair_rules(KERNEL_KINDS[kernel], nodes, faces, centres, sizes, far_factor, near_factor, joint_factor,
+                       joint_ratio, image_far_factor)
+
+
 def single_layer_matrix(mesh, *, kernel, quadrature=None):
     """Single-layer matrix A (3n, 3n) on the vertices of ``mesh``, see the module docstring.
 
@@ -405,10 +427,4 @@ def single_layer_matrix(mesh, *, kernel, quadrature=None):
     if kernel == "blakelet":
         return (single_layer_matrix(mesh, kernel="stokeslet", quadrature=quadrature)
                 + single_layer_matrix(mesh, kernel="wall_image", quadrature=quadrature))
-    nodes = compiled_array(mesh.vertices, np.float64)
-    faces = compiled_array(mesh.faces, np.int64)
-    geometry = element_geometry(mesh)
-    corners = geometry[:, :3]
-    centres = np.ascontiguousarray(corners.mean(axis=1))
-    sizes = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
-    return _assemble(KERNEL_KINDS[kernel], nodes, faces, geometry, centres, sizes, *quadrature_arrays(quadrature))
+    return _assemble(KERNEL_KINDS[kernel], *_compiled_mesh(mesh), *quadrature_arrays(quadrature))
