@@ -24,8 +24,6 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 from numba import njit
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 
 from leishsim.stokes.assembly import single_layer_matrix
 from leishsim.stokes.quadrature import triangle_rule
@@ -144,11 +142,25 @@ def require_above_wall(mesh):
 
 
 def _parts(faces, n_vertices):
-    """Vertex indices of each connected closed part of the mesh (list of int arrays)."""
-    edges = faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
-    graph = coo_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n_vertices,) * 2)
-    count, label = connected_components(graph, directed=False)
-    return [np.flatnonzero(label == k) for k in range(count)]
+    """Vertex indices of each connected closed part of the mesh (list of int arrays), in
+    order of their lowest vertex.
+
+    Each vertex takes the lowest label among its edge neighbours' and its own, then the
+    label of its label (pointer jumping), until no label changes: the labels are then each
+    part's lowest vertex. Written here, not scipy.sparse.csgraph, whose import was a tenth
+    of a second of every solver job's start-up (tests/benchmarks/start_up.py).
+    """
+    edges = np.asarray(faces)[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
+    label = np.arange(n_vertices)
+    while True:
+        lowest = label.copy()
+        np.minimum.at(lowest, edges[:, 0], label[edges[:, 1]])
+        np.minimum.at(lowest, edges[:, 1], label[edges[:, 0]])
+        lowest = lowest[lowest]
+        if np.array_equal(lowest, label):
+            break
+        label = lowest
+    return [np.flatnonzero(label == root) for root in np.unique(label)]
 
 
 def dense_factor(matrix):
