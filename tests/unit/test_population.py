@@ -125,3 +125,32 @@ def test_the_summary_ranks_body_length_against_the_angle_at_contact():
         "morphology_verdict", "text"] == "contradicts"
     assert [morphology_verdict(*interval) for interval in ((-0.5, -0.1), (0.1, 0.4), (-0.2, 0.3), (np.nan, np.nan))] \
         == ["agrees", "contradicts", "undecided", "undecided"]
+
+
+def test_the_figure_draws_the_intervals_of_a_sample_of_four(tmp_path):
+    """The paper run's sample: three cells simulated, two of them touching at the tip (a
+    fraction of 2 of 2) and too few for a rank correlation; a bootstrap interval that misses
+    its estimate is drawn from its bounds."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.pyplot import subplots
+
+    from leishsim.plots.population import _interval_bars, plot_population
+
+    rows = []
+    for index, (status, outcome, time) in enumerate([
+            ("not simulated: the beat bends the flagellum to …", NOT_SIMULATED, math.nan),
+            ("simulated", "undetermined", math.nan), ("simulated", "contact", 1.0), ("simulated", "contact", 0.8)]):
+        row = {column: math.nan for column in POPULATION_COLUMNS}
+        row.update(cell=f"cell_{index:03d}", status=status, outcome=outcome, time_to_contact_s=time,
+                   time_to_contact_beats=40 * time, contact_part="flagellum" if outcome == "contact" else "",
+                   contact_distance_from_tip_um=0.0, contact_theta_over_pi=0.3, body_length_um=5.0 + 5 * index,
+                   amplitude_um=1.0 + 0.3 * index, wavelength_um=4.0)
+        rows.append(row)
+    summary = population_summary(pd.DataFrame(rows)).set_index("quantity")["value"]
+    assert summary["tip_contact_fraction"] == summary["tip_contact_fraction_high"] == 1.0
+    plot_population(pd.DataFrame(rows), summary, STUDY_MEAN_CELL).savefig(tmp_path / "population.pdf")
+    assert (tmp_path / "population.pdf").stat().st_size > 0
+    _, axes = subplots()
+    _interval_bars(axes, [0.5], [0.6], [0.9], ["ρ"], horizontal=True)
+    (bars,) = [child for child in axes.get_children() if isinstance(child, LineCollection)]
+    np.testing.assert_array_equal(bars.get_segments()[0], [[0.6, 0.0], [0.9, 0.0]])

@@ -25,6 +25,16 @@ def test_wilson_interval_matches_newcombes_table():
             wilson_interval(*bad)
 
 
+def test_wilson_interval_holds_the_proportion_exactly_at_its_ends():
+    """low <= p̂ <= high for every count to 60 trials, and exactly 0 and 1 at 0 and n
+    successes (rounding left 2 of 2 at 1 − 1.1e-16, which no error bar from p̂ could draw)."""
+    for trials in range(1, 61):
+        for successes in range(trials + 1):
+            low, high = wilson_interval(successes, trials)
+            assert 0.0 <= low <= successes / trials <= high <= 1.0
+        assert wilson_interval(trials, trials)[1] == 1.0 and wilson_interval(0, trials)[0] == 0.0
+
+
 def test_rank_correlation_is_spearmans_with_ties():
     rng = np.random.default_rng(3)
     x, y = np.round(rng.standard_normal(50), 1), rng.standard_normal(50)  # x has ties

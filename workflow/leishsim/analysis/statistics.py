@@ -34,7 +34,9 @@ def wilson_interval(successes, trials, confidence=0.95):
     centre = p + z * z / (2.0 * trials)
     half = z * math.sqrt(p * (1.0 - p) / trials + z * z / (4.0 * trials * trials))
     scale = 1.0 + z * z / trials
-    return max(0.0, (centre - half) / scale), min(1.0, (centre + half) / scale)
+    # the interval holds p̂, but rounding can leave a bound an ulp short of a p̂ of 0 or 1
+    # (1 − 1.1e-16 for 2 of 2), which an error bar drawn from p̂ cannot take
+    return min(p, max(0.0, (centre - half) / scale)), max(p, min(1.0, (centre + half) / scale))
 
 
 def spearman_interval(x, y, *, confidence=0.95, resamples=4000, seed=0):

@@ -68,16 +68,22 @@ def plot_population(table, summary, mean_cell):
 
 
 def _interval_bars(axes, values, lows, highs, labels, *, horizontal):
-    """Points at ``values`` with bars from ``lows`` to ``highs`` (NaN: not drawn), one per label."""
+    """Points at ``values`` with bars from ``lows`` to ``highs`` (NaN: not drawn), one per label.
+
+    The bars are drawn from their bounds, not as errors about the points: a bootstrap
+    percentile interval need not hold its estimate."""
     values, lows, highs = (np.asarray(v, dtype=float) for v in (values, lows, highs))
     positions = np.arange(len(labels))
-    errors = np.nan_to_num(np.vstack([values - lows, highs - values]))
+    bars = axes.hlines if horizontal else axes.vlines
+    bars(positions, lows, highs, color="C0")
+    for ends in (lows, highs):
+        axes.plot(*((ends, positions) if horizontal else (positions, ends)), "|" if horizontal else "_",
+                  color="C0", markersize=6)
+    axes.plot(*((values, positions) if horizontal else (positions, values)), "o", color="C0")
     if horizontal:
-        axes.errorbar(values, positions, xerr=errors, fmt="o", color="C0", capsize=3)
         axes.set_yticks(positions, labels, fontsize=7)
         axes.invert_yaxis()
     else:
-        axes.errorbar(positions, values, yerr=errors, fmt="o", color="C0", capsize=3)
         axes.set_xticks(positions, labels, fontsize=7)
 
 
