@@ -63,6 +63,36 @@ def test_a_singular_system_is_refused():
     np.testing.assert_allclose(solve_dense(np.diag([2.0, 4.0]), np.ones(2)), [0.5, 0.25])
 
 
+def test_a_large_system_is_solved_in_mixed_precision_to_the_double_lu_residual(monkeypatch):
+    """From MIXED_PRECISION_SIZE unknowns the single-precision factor preconditions GMRES,
+    with no double-precision LU, to the double-precision solution; a system whose
+    single-precision factor is singular, or that is singular itself, goes to the
+    double-precision LU."""
+    rng = np.random.default_rng(7)
+    size = 120
+    matrix = np.eye(size) + 0.3 * rng.standard_normal((size, size)) / np.sqrt(size)
+    rhs = rng.standard_normal((size, 6))
+    exact = np.linalg.solve(matrix, rhs)
+    monkeypatch.setattr(solve, "MIXED_PRECISION_SIZE", size)
+    lu_solves = []
+    monkeypatch.setattr(solve, "solve_lu", lambda *args: lu_solves.append(args) or np.linalg.solve(*args))
+    mixed = solve_dense(matrix, rhs)
+    assert not lu_solves
+    np.testing.assert_allclose(mixed, exact, rtol=0.0, atol=1e-12 * np.abs(exact).max())
+    np.testing.assert_allclose(solve_dense(matrix, rhs[:, 0]), exact[:, 0], rtol=0.0, atol=1e-12 * np.abs(exact).max())
+    # two rows the same in single precision, 1e-9 apart in double
+    close = matrix.copy()
+    close[-1] = close[0] + 1e-9 * rng.standard_normal(size)
+    np.testing.assert_allclose(solve_dense(close, rhs[:, 0]), np.linalg.solve(close, rhs[:, 0]), rtol=1e-6)
+    assert len(lu_solves) == 1
+    monkeypatch.undo()
+    monkeypatch.setattr(solve, "MIXED_PRECISION_SIZE", size)
+    singular = matrix.copy()
+    singular[-1] = singular[0]
+    with pytest.raises(np.linalg.LinAlgError, match="singular"):
+        solve_dense(singular, rhs[:, 0])
+
+
 def test_gmres_with_a_nearby_factor_solves_the_system():
     rng = np.random.default_rng(3)
     size = 60
@@ -117,7 +147,7 @@ def test_near_the_wall_gmres_converges_without_a_fresh_lu(monkeypatch):
     def refused(matrix, rhs):
         raise AssertionError("GMRES fell back to a fresh LU")
 
-    monkeypatch.setattr(solve, "solve_dense", refused)
+    monkeypatch.setattr(solve, "solve_lu", refused)
     velocity, _ = instantaneous_velocity(cell, 0.0, x0=x0, orientation=orientation)
     assert np.all(np.isfinite(velocity))
 

@@ -148,8 +148,9 @@ def instantaneous_velocity(swimmer, t, *, x0, orientation, wall=True, wall_force
 
 def single_use_velocity(swimmer, t, *, x0, orientation, quadrature=None):
     """:func:`instantaneous_velocity` near the wall, without a wall force, of a configuration
-    met once: the Blakelet operator of the placed mesh factorised directly, in the lab
-    frame, and no phase state kept. A phase state's factor pays for itself only when the
+    met once: the Blakelet operator of the placed mesh solved directly
+    (:func:`~leishsim.stokes.solve.solve_dense`, in mixed precision for the near-contact
+    study's fine meshes), in the lab frame, and no phase state kept. A phase state's factor pays for itself only when the
     phase is met again; met once, it costs a factorisation as large and then GMRES
     iterations besides (a tenth of a phase's time on the near-contact study's 24 × 97
     flagellum at a gap of 0.007).

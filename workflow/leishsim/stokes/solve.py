@@ -180,9 +180,44 @@ def dense_factor(matrix):
     return lu, pivots
 
 
-def solve_dense(matrix, rhs):
-    """LU solve of a dense system, refused with a LinAlgError if singular (:func:`dense_factor`)."""
+def solve_lu(matrix, rhs):
+    """LU solve of a dense system in double precision, refused with a LinAlgError if singular
+    (:func:`dense_factor`); ``rhs`` (n,) or (n, k)."""
     return scipy.linalg.lu_solve(dense_factor(matrix), rhs)
+
+
+#: a dense system of at least this many unknowns is solved in mixed precision (:func:`solve_dense`)
+MIXED_PRECISION_SIZE = 3000
+
+
+def solve_dense(matrix, rhs):
+    """Solve a dense system A x = b, ``rhs`` b (n,) or (n, k), refused with a LinAlgError
+    if singular.
+
+    Below :data:`MIXED_PRECISION_SIZE` unknowns by :func:`solve_lu`. From it on in mixed
+    precision (GMRES-based iterative refinement; Carson & Higham 2018, SIAM J. Sci. Comput.
+    40, A817): A is factorised in single precision, in about half the time and memory of
+    the double-precision LU, and that factor preconditions GMRES in double precision
+    (:func:`solve_preconditioned`), which stops at the relative residual
+    :data:`GMRES_TOLERANCE` of every other solve of the package. The systems of the
+    near-contact study's meshes converge in three iterations though LAPACK estimates their
+    condition at 3e7 to 2e9, beyond single precision's 1/ε = 8e6: the preconditioned
+    operator is far closer to the identity than that bound (tests/benchmarks/mixed_precision.py).
+    Where the single-precision factor has a zero pivot, or GMRES does not converge, the
+    double-precision LU solves it, with its refusal of a singular system.
+    """
+    matrix = np.asarray(matrix, dtype=float)
+    rhs = np.asarray(rhs, dtype=float)
+    if len(matrix) < MIXED_PRECISION_SIZE:
+        return solve_lu(matrix, rhs)
+    with warnings.catch_warnings():
+        # a singular single-precision factor is caught by its pivots below
+        warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)
+        factor = scipy.linalg.lu_factor(matrix.astype(np.float32), overwrite_a=True, check_finite=True)
+    if not np.all(np.diag(factor[0])):
+        return solve_lu(matrix, rhs)
+    columns = rhs.reshape(len(matrix), -1)
+    return np.column_stack([solve_preconditioned(matrix, b, factor) for b in columns.T]).reshape(rhs.shape)
 
 
 #: GMRES stops at a residual |b − A x| below this fraction of |b|
@@ -193,19 +228,23 @@ GMRES_MAX_ITERATIONS = 40
 
 def solve_preconditioned(matrix, rhs, factor, guess=None):
     """Solve A x = b by GMRES, right-preconditioned with the LU ``factor`` of a nearby
-    system (:func:`dense_factor`), or by a fresh LU (:func:`solve_dense`) if it has not
-    converged in :data:`GMRES_MAX_ITERATIONS`. From a ``guess`` x₀, GMRES solves for the
-    correction, A δ = b − A x₀, to the same absolute residual: a guess that already
-    satisfies A x₀ = b to :data:`GMRES_TOLERANCE` |b| is returned as it is.
+    system (:func:`dense_factor`, or a single-precision one of A itself, :func:`solve_dense`),
+    or by a fresh double-precision LU (:func:`solve_lu`) if it has not converged in
+    :data:`GMRES_MAX_ITERATIONS`. From a ``guess`` x₀, GMRES solves for the correction,
+    A δ = b − A x₀, to the same absolute residual: a guess that already satisfies
+    A x₀ = b to :data:`GMRES_TOLERANCE` |b| is returned as it is.
 
-    GMRES (Saad 2003, *Iterative Methods for Sparse Linear Systems*, §9.3.2, Algorithm 9.5)
-    minimises the true residual |b − A M⁻¹ u| over the Krylov space of A M⁻¹, x = M⁻¹ u;
-    the basis is orthogonalised by classical Gram–Schmidt applied twice (as accurate as the
-    modified one, in matrix-vector products). It stops when the residual, checked once more
-    on x itself, is below :data:`GMRES_TOLERANCE` |b|. Each iteration costs a product with A
-    and a solve with the factor, O(n²) against the O(n³) of a factorisation: a wall image
-    added to a swimmer's free-space operator, preconditioned by that operator's factor,
-    converges in 5 (far from the wall) to about 20 iterations (a gap of 0.05 cell lengths).
+    Flexible GMRES (Saad 2003, *Iterative Methods for Sparse Linear Systems*, §9.4.1,
+    Algorithm 9.6) minimises the true residual |b − A x| over x = x₀ + Σ_j c_j z_j, with
+    z_j = M⁻¹ v_j kept for each basis vector v_j of the Krylov space: the solution is formed
+    from the same z_j whose products A z_j built the space, so its residual is the one GMRES
+    minimised even where applying M⁻¹ rounds in single precision. The basis is
+    orthogonalised by classical Gram–Schmidt applied twice (as accurate as the modified one,
+    in matrix-vector products). It stops when the residual, checked once more on x itself,
+    is below :data:`GMRES_TOLERANCE` |b|. Each iteration costs a product with A and a solve
+    with the factor, O(n²) against the O(n³) of a factorisation: a wall image added to a
+    swimmer's free-space operator, preconditioned by that operator's factor, converges in 5
+    (far from the wall) to about 20 iterations (a gap of 0.05 cell lengths).
     """
     rhs = np.asarray(rhs, dtype=float)
     size = len(rhs)
@@ -217,13 +256,18 @@ def solve_preconditioned(matrix, rhs, factor, guess=None):
     initial_norm = np.linalg.norm(initial)
     if initial_norm <= GMRES_TOLERANCE * scale:
         return start
+    precision = factor[0].dtype
     basis = np.empty((GMRES_MAX_ITERATIONS + 1, size))
+    preconditioned = np.empty((GMRES_MAX_ITERATIONS, size))  # z_j = M⁻¹ v_j
     hessenberg = np.zeros((GMRES_MAX_ITERATIONS + 1, GMRES_MAX_ITERATIONS))
     cosines, sines = np.empty(GMRES_MAX_ITERATIONS), np.empty(GMRES_MAX_ITERATIONS)
     residual = np.zeros(GMRES_MAX_ITERATIONS + 1)  # |b − A x₀| e_1, turned by the Givens rotations
     basis[0], residual[0] = initial / initial_norm, initial_norm
     for j in range(GMRES_MAX_ITERATIONS):
-        w = matrix @ scipy.linalg.lu_solve(factor, basis[j])
+        # in the factor's precision: a double-precision right-hand side would make LAPACK's
+        # wrapper convert the whole single-precision factor on every call
+        preconditioned[j] = scipy.linalg.lu_solve(factor, basis[j].astype(precision, copy=False))
+        w = matrix @ preconditioned[j]
         for _ in range(2):
             projection = basis[:j + 1] @ w
             w -= projection @ basis[:j + 1]
@@ -242,11 +286,11 @@ def solve_preconditioned(matrix, rhs, factor, guess=None):
         residual[j] *= cosines[j]
         if abs(residual[j + 1]) <= GMRES_TOLERANCE * scale:  # also on an exact (lucky) breakdown
             coefficients = scipy.linalg.solve_triangular(hessenberg[:j + 1, :j + 1], residual[:j + 1])
-            solution = start + scipy.linalg.lu_solve(factor, coefficients @ basis[:j + 1])
+            solution = start + coefficients @ preconditioned[:j + 1]
             if np.linalg.norm(rhs - matrix @ solution) <= GMRES_TOLERANCE * scale:
                 return solution
             break
-    return solve_dense(matrix, rhs)
+    return solve_lu(matrix, rhs)
 
 
 def rigid_velocity_basis(nodes, centre):
