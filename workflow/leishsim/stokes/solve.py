@@ -186,7 +186,9 @@ def solve_lu(matrix, rhs):
     return scipy.linalg.lu_solve(dense_factor(matrix), rhs)
 
 
-#: a dense system of at least this many unknowns is solved in mixed precision (:func:`solve_dense`)
+#: a dense system of at least this many unknowns is solved in mixed precision (:func:`solve_dense`):
+#: the near-contact study's meshes from 18 × 73 on (4 764 unknowns and more); below it the
+#: double-precision LU takes a few tenths of a second at most (15 ms at the paper's 990)
 MIXED_PRECISION_SIZE = 3000
 
 
