@@ -7,9 +7,15 @@ variable, SLURM_CONF included, inside the jobs it submits. munged listens on its
 socket, which configless slurmd expects, with a key made here; one already running (a
 machine with SLURM set up) is used as it is. Accounting is off: job states come from squeue,
 and finished jobs stay listed for MinJobAge seconds.
+
+One such cluster runs on a machine at a time, the others waiting on :data:`LOCK_FILE`:
+configless slurmd's config cache is the machine's, so the client commands in the jobs of a
+second cluster would reach the first's controller (two test sessions at once failed so, with
+"srun: error: Unable to confirm allocation for job 1: Invalid job id specified").
 """
 
 import contextlib
+import fcntl
 import os
 import socket
 import subprocess
@@ -17,6 +23,7 @@ import time
 from pathlib import Path
 
 MUNGE_SOCKET = Path("/run/munge/munge.socket.2")
+LOCK_FILE = Path("/tmp/leishsim-local-slurm.lock")
 CONFIG = """\
 ClusterName=leishsim
 SlurmctldHost=localhost(127.0.0.1)
@@ -73,7 +80,14 @@ def node_idle(environment):
 def local_slurm(root, *, cpus=2, memory_mb=4000):
     """Start the cluster under ``root`` (a Path); yields the environment (with SLURM_CONF)
     for submitting to it. Its partition is :data:`PARTITION`."""
-    root = Path(root)
+    with open(LOCK_FILE, "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        with _cluster(Path(root), cpus, memory_mb) as environment:
+            yield environment
+
+
+@contextlib.contextmanager
+def _cluster(root, cpus, memory_mb):
     for folder in ("state", "spool", "munge"):
         (root / folder).mkdir(parents=True, exist_ok=True)
     started = []
