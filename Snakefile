@@ -16,6 +16,12 @@ min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/workflow")
 from leishsim.config_errors import config_error_message, unemptied_mappings
 from leishsim.runtime import failure_reasons
+from leishsim.scheduler_timers import keep_one_reevaluation_timer
+from snakemake.scheduling.job_scheduler import JobScheduler
+
+# Snakemake 9.27's scheduler starts a timer a pass, and its chains multiply with the jobs
+# done until its own process takes a quarter of a core: one pending timer at a time.
+keep_one_reevaluation_timer(JobScheduler)
 
 
 configfile: "config/config.yaml"

@@ -13,11 +13,13 @@ height; farther elements feel less than e^{−cutoff} of the force at one range 
 left out.
 """
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
-from leishsim.stokes.surface_integrals import composite_rule, element_geometry, element_samples
+from leishsim.stokes.surface_integrals import composite_rule, element_geometry, element_point
 
 MAX_LEVEL = 6
 
@@ -48,13 +50,33 @@ class WallForce:
         spreads = np.ptp(heights[near], axis=1)
         levels = np.clip(np.ceil(np.log2(np.maximum(2.0 * spreads / self.range, 1.0))), 0, MAX_LEVEL).astype(int)
         force, torque = np.zeros(3), np.zeros(3)
+        centre = np.asarray(centre, dtype=float)
         for level in np.unique(levels):  # the elements that share a rule, together
-            points, samples = element_samples(geometry[near[levels == level]], *composite_rule(level))
-            if np.any(points[:, :, 0] <= 0):
+            normal, lateral_2, lateral_3, lowest = _load_on_elements(
+                np.ascontiguousarray(geometry[near[levels == level]]), *composite_rule(level), self.strength,
+                self.range, centre[1], centre[2])
+            if lowest <= 0:
                 raise ValueError("the swimmer's surface touches the wall, where the repulsive force is unbounded")
-            pressure = samples.sum(axis=2) * self.density(points[:, :, 0])
-            arms = points - np.asarray(centre, dtype=float)
             # (y − c) × x̂1 = (0, r3, −r2)
-            force[0] += pressure.sum()
-            torque += [0.0, (arms[:, :, 2] * pressure).sum(), -(arms[:, :, 1] * pressure).sum()]
+            force[0] += normal
+            torque += [0.0, lateral_3, -lateral_2]
         return force, torque
+
+
+@njit(cache=True, fastmath=False, error_model="numpy")
+def _load_on_elements(geometry, bary, weights, strength, range_, c1, c2):
+    """Σ p, Σ p (y₂ − c₂), Σ p (y₃ − c₃) and the lowest height y₁ over the rule's points on the
+    elements ``geometry`` (k, 6, 3), p = ½ w J g / (e^{y₁/l} − 1) the force of each point:
+    one pass, where array expressions made temporaries of every point's arrays (a third of a
+    near-wall solve's time at a gap of 0.03)."""
+    normal = lateral_2 = lateral_3 = 0.0
+    lowest = np.inf
+    for e in range(geometry.shape[0]):
+        for q in range(weights.shape[0]):
+            y1, y2, y3, jac = element_point(geometry[e], bary[q, 1], bary[q, 2])
+            lowest = min(lowest, y1)
+            pressure = 0.5 * weights[q] * jac * strength / math.expm1(y1 / range_)
+            normal += pressure
+            lateral_2 += (y2 - c1) * pressure
+            lateral_3 += (y3 - c2) * pressure
+    return normal, lateral_2, lateral_3, lowest
