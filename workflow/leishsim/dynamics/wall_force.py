@@ -64,11 +64,11 @@ class WallForce:
 
 
 @njit(cache=True, fastmath=False, error_model="numpy")
-def _load_on_elements(geometry, bary, weights, strength, range_, c1, c2):
+def _load_on_elements(geometry, bary, weights, strength, range_, centre_2, centre_3):
     """Σ p, Σ p (y₂ − c₂), Σ p (y₃ − c₃) and the lowest height y₁ over the rule's points on the
-    elements ``geometry`` (k, 6, 3), p = ½ w J g / (e^{y₁/l} − 1) the force of each point:
-    one pass, where array expressions made temporaries of every point's arrays (a third of a
-    near-wall solve's time at a gap of 0.03)."""
+    elements ``geometry`` (k, 6, 3), p = ½ w J g / (e^{y₁/l} − 1) the force of each point (the
+    law of :meth:`WallForce.density`): one pass, where array expressions made temporaries of
+    every point's arrays (a call 2.4 ms against 3.8 ms on the pusher 0.03 from the wall, 2026-12-24)."""
     normal = lateral_2 = lateral_3 = 0.0
     lowest = np.inf
     for e in range(geometry.shape[0]):
@@ -77,6 +77,6 @@ def _load_on_elements(geometry, bary, weights, strength, range_, c1, c2):
             lowest = min(lowest, y1)
             pressure = 0.5 * weights[q] * jac * strength / math.expm1(y1 / range_)
             normal += pressure
-            lateral_2 += (y2 - c1) * pressure
-            lateral_3 += (y3 - c2) * pressure
+            lateral_2 += (y2 - centre_2) * pressure
+            lateral_3 += (y3 - centre_3) * pressure
     return normal, lateral_2, lateral_3, lowest
