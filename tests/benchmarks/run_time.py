@@ -22,6 +22,7 @@ FAMILIES = (
     ("sweep members", r"^sweeps/"),
     ("roll-rate map", r"^trajectories/beat_plane_roll_rates"),
     ("long-time runs", r"^trajectories/"),
+    ("shared approaches", r"^approaches/"),
     ("video synthesis", r"^synthesise_video/"),
     ("video tracking", r"^track_video/"),
 )

@@ -9,8 +9,8 @@ from leishsim.analysis.long_time import (classify, configuration_path, contact_p
                                          run_summary, running_mean_difference, running_period_mean,
                                          start_and_end_meshes, step_check, sweep_ends, window_drifts)
 from leishsim.analysis.phase_plane import contact_height
-from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
-from leishsim.analysis.runs import run_swimmer
+from leishsim.analysis.run_spec import RunSpec, prefix_sources, shared_approach_groups, step_check_runs
+from leishsim.analysis.runs import approach_problem, run_swimmer
 from leishsim.swimmer.frames import rolled_orientation
 from leishsim.swimmer.morphology import Morphology
 from leishsim.swimmer.promastigote import VirtualPromastigote
@@ -209,6 +209,45 @@ def test_a_run_that_is_the_first_part_of_a_longer_one_is_cut_from_the_shortest_o
     assert prefix_sources(runs, {"body_length": 1.1}) == {"same_length": "long", "sweep/002": "mid", "short": "mid",
                                                            "passive": "passive_sweep"}
     assert "sweep/002" not in prefix_sources(runs, {"body_length": 1.0})
+
+
+def test_runs_that_differ_in_their_wall_force_alone_share_one_approach_of_their_shortest():
+    base = {"mode": "puller", "theta_over_pi": 0.35, "h": 1.4, "wall_force": 1e4, "steps_per_beat": 20}
+    runs = {name: RunSpec.from_config({**base, **changes}) for name, changes in {
+        "forced": {"beats": 160}, "passive": {"beats": 60.01, "wall_force": 0.0},
+        "sweep/002": {"beats": 80, "wall_force": 3e3, "body_length": 1.1}, "rolled": {"beats": 60, "roll_over_pi": 0.1},
+        "passive_long": {"beats": 60, "wall_force": 0.0, "h": 1.6}, "passive_short": {"beats": 20, "wall_force": 0.0,
+                                                                                      "h": 1.6},
+        "tiny": {"beats": 0.01, "h": 1.8}, "tiny_passive": {"beats": 0.01, "h": 1.8, "wall_force": 0.0}}.items()}
+    # the approach of the first three, without the force, for the 60.01 beats of the shortest
+    # down to whole steps of T/20; the rolled start has no partner, the runs at h = 1.6 no
+    # force, those at h = 1.8 are shorter than a step
+    groups = shared_approach_groups(runs, {"body_length": 1.1})
+    assert groups == {"forced": (RunSpec.from_config({**base, "beats": 60.0, "wall_force": 0.0}),
+                                 ["forced", "passive", "sweep/002"])}
+    assert shared_approach_groups(runs, {"body_length": 1.0}) == {
+        "forced": (RunSpec.from_config({**base, "beats": 60.0, "wall_force": 0.0}), ["forced", "passive"])}
+
+
+def test_a_shared_approach_is_checked_against_the_run_that_resumes_from_it():
+    swimmer, beat = {"body_length": 1.1}, {"frequency": 2.8}
+    run = RunSpec.from_config({"mode": "puller", "theta_over_pi": 0.35, "h": 1.4, "wall_force": 1e4,
+                               "steps_per_beat": 20, "beats": 60})
+    approach = {"swimmer": swimmer, "beat": beat, "stop_gap": 0.28,
+                "run": run.with_values(wall_force=0.0, beats=20, body_length=1.1).as_config()}
+    assert approach_problem(approach, swimmer, beat, run) is None
+    assert approach_problem(approach, swimmer, beat, run.with_values(wall_force=0.0)) is None
+    problems = {
+        "of another swimmer": approach_problem(approach, {"body_length": 1.0}, beat, run),
+        "in more than wall_force and beats": approach_problem(approach, swimmer, beat, run.with_values(h=1.5)),
+        "below the reach 0.28": approach_problem({**approach, "stop_gap": 0.2}, swimmer, beat, run),
+        "simulated with wall_force = 100": approach_problem(
+            {**approach, "run": {**approach["run"], "wall_force": 100.0}}, swimmer, beat, run),
+    }
+    for expected, problem in problems.items():
+        assert expected in problem
+    # a run without the force goes on from any stop above contact
+    assert approach_problem({**approach, "stop_gap": 0.2}, swimmer, beat, run.with_values(wall_force=0.0)) is None
 
 
 def test_run_summary_reports_the_contact_point_only_for_contact():

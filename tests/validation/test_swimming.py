@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from leishsim.dynamics import StepControl, WallForce, instantaneous_velocity, simulate
-from leishsim.dynamics.integrate import trajectory_prefix, trajectory_state
+from leishsim.dynamics.integrate import VELOCITY_COLUMNS, trajectory_prefix, trajectory_state
 from leishsim.swimmer.beat import Beat
 from leishsim.swimmer.morphology import Morphology
 from leishsim.swimmer.promastigote import VirtualPromastigote
@@ -121,6 +121,33 @@ def test_head_on_approach_with_the_wall_force_never_crosses_the_wall():
     assert trajectory["min_gap"].min() > 0.0
     # the swimmer was stopped: it came within a few force ranges of the wall
     assert trajectory["min_gap"].min() < 0.1
+
+
+def test_runs_that_differ_in_their_wall_force_alone_share_their_approach_row_for_row():
+    force = WallForce(1e4)
+    # head on from further out: the swimmer comes within the force's reach (0.28) 10 steps in
+    start = {**HEAD_ON, "x0": (1.45, 0.0, 0.0), "duration": 16 * HEAD_ON["control"].max_step}
+    approach = simulate(COARSE, stop_gap=force.reach, keep_start_velocities=True, **start)
+    assert approach["status"].iloc[-1] == "stopped" and len(approach) >= 3
+    assert approach["min_gap"].min() >= force.reach
+    assert approach[list(VELOCITY_COLUMNS)].iloc[:-1].notna().all().all()
+    runs = {}
+    for name, wall_force in (("passive", None), ("forced", force)):
+        runs[name] = simulate(COARSE, wall_force=wall_force, **start)
+        resumed = simulate(COARSE, wall_force=wall_force, resume_from=approach, **start)
+        pd.testing.assert_frame_equal(resumed, runs[name], check_exact=True)
+    # the two runs are the approach to its last row, and part in the step after it, where
+    # the force first acts
+    shared = len(approach)
+    for run in runs.values():
+        pd.testing.assert_frame_equal(run.iloc[:shared].drop(columns="status"),
+                                      approach.iloc[:shared].drop(columns=["status", *VELOCITY_COLUMNS]),
+                                      check_exact=True)
+    assert not runs["passive"].iloc[shared][["x0_1", "q_11"]].equals(runs["forced"].iloc[shared][["x0_1", "q_11"]])
+    # a run that ends before the approach does is the approach cut at its end
+    short = {**start, "duration": 2 * HEAD_ON["control"].max_step}
+    pd.testing.assert_frame_equal(simulate(COARSE, wall_force=force, resume_from=approach, **short),
+                                  simulate(COARSE, wall_force=force, **short), check_exact=True)
 
 
 def test_a_configuration_through_the_wall_is_refused():

@@ -47,6 +47,15 @@ def test_one_core_gives_the_numbers_of_two(quick_run, tmp_path):
         np.testing.assert_allclose(one[numeric].to_numpy(), two[numeric].to_numpy(), rtol=1e-10, atol=1e-13)
 
 
+def test_a_run_named_alone_builds_the_approach_it_shares_and_no_other_run(tmp_path):
+    root = copy_workflow(tmp_path)
+    run = snakemake("results/sweeps/body_length_repulsive/000.parquet", "-n", "--configfile", "config/quick.yaml",
+                    cwd=root)
+    assert run.returncode == 0, run.stderr[-4000:]
+    assert job_counts(run.stdout + run.stderr) == {"shared_approach": 1, "sweep_member": 1}
+    assert "results/approaches/body_length_passive/000.parquet" in run.stdout
+
+
 def test_one_figure_builds_only_what_it_needs(tmp_path):
     root = copy_workflow(tmp_path)
     run = snakemake("results/figures/phase_plane_puller.pdf", "-n", "--configfile", "config/quick.yaml", cwd=root)
@@ -68,6 +77,6 @@ def test_editing_a_solver_source_reruns_the_solver_rules(quick_run):
     assert run.returncode == 0, run.stderr[-4000:]
     jobs = job_counts(run.stdout + run.stderr)
     for rule in ("solver_validation", "drag_difference", "phase_plane_chunk", "long_time_run", "sweep_member",
-                 "free_swimming", "beat_plane_roll_rates"):
+                 "shared_approach", "free_swimming", "beat_plane_roll_rates"):
         assert rule in jobs, rule
     assert "synthesise_videos" not in jobs and "track_videos" not in jobs

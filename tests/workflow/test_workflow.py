@@ -230,6 +230,37 @@ def test_a_killed_long_time_run_resumes_from_its_checkpoint(quick_run, tmp_path)
     pd.testing.assert_frame_equal(resumed, uninterrupted, check_exact=True)
 
 
+def test_runs_that_differ_in_their_force_alone_go_on_from_their_shared_approach(quick_run, tmp_path):
+    """Every approach of the quick run is gone on from by two runs or more, whose provenance
+    names it; a run with the force so built is, row for row, the run simulated from its start
+    (on one thread, as the job ran: the order of the sums is the thread count's)."""
+    from leishsim.io import read_table
+
+    resumed = {}
+    for path in [*(quick_run / "results/trajectories").glob("*.parquet"), *(quick_run / "results/sweeps").glob("*/*")]:
+        table, provenance = read_table(path)
+        if "resumed_from" in provenance["parameters"]:
+            resumed.setdefault(provenance["parameters"]["resumed_from"]["approach"], []).append(
+                (table, provenance["parameters"]))
+    approaches = sorted((quick_run / "results/approaches").rglob("*.parquet"))
+    assert len(approaches) >= 8
+    assert sorted(resumed) == [path.relative_to(quick_run).as_posix() for path in approaches]
+    assert all(len(members) >= 2 for members in resumed.values())
+    table, parameters = next(member for member in resumed["results/approaches/alignment_tip_roll10_default_force.parquet"]
+                             if member[1]["run"]["wall_force"] > 0)
+    simulate_alone = ("import json, sys\n"
+                      "from leishsim.analysis.run_spec import RunSpec\n"
+                      "from leishsim.analysis.runs import run_swimmer, simulate_run\n"
+                      "p = json.loads(sys.argv[1])\n"
+                      "run = RunSpec.from_config(p['run'])\n"
+                      "simulate_run(run_swimmer(p['swimmer'], p['beat'], run), run).to_parquet(sys.argv[2])\n")
+    one_thread = dict.fromkeys(("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"), "1")
+    alone = tmp_path / "alone.parquet"
+    subprocess.run([sys.executable, "-c", simulate_alone, json.dumps(parameters), str(alone)], check=True,
+                   env={**os.environ, **one_thread})
+    pd.testing.assert_frame_equal(table, pd.read_parquet(alone), check_exact=True)
+
+
 def test_second_dry_run_has_nothing_to_do(quick_run):
     run = snakemake("all", "-n", "--configfile", "config/quick.yaml", cwd=quick_run)
     assert run.returncode == 0, run.stderr[-4000:]

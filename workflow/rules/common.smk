@@ -6,8 +6,8 @@ from functools import lru_cache
 from pathlib import Path
 
 from leishsim.analysis.phase_plane import FIELD_KEYS, grid_problem, plane_swimmer, theta_chunks, time_reversal_sources
-from leishsim.analysis.run_spec import RunSpec, prefix_sources, step_check_runs
-from leishsim.analysis.runs import run_swimmer, start_problem
+from leishsim.analysis.run_spec import RunSpec, prefix_sources, shared_approach_groups, step_check_runs
+from leishsim.analysis.runs import approach_stop_gap, run_swimmer, start_clearance, start_problem
 from leishsim.config_errors import config_value_message
 from leishsim.import_closure import closure_sha256
 from leishsim.io import run_table_path
@@ -215,6 +215,22 @@ RUN_SPECS = {
 }
 PREFIX_SOURCES = prefix_sources(RUN_SPECS, config["swimmer"])
 PREFIX_PATTERN = "|".join(re.escape(name) for name in PREFIX_SOURCES) or "(?!)"
+# Runs that differ in their wall force alone share their approach to the wall, until the
+# swimmer first comes within the force's reach (rule shared_approach); a group whose start
+# is within the reach in its first beat has none, as it would part at once
+SHARED_APPROACHES = {}
+for _name, (_spec, _members) in shared_approach_groups(
+        {name: spec for name, spec in RUN_SPECS.items() if name not in PREFIX_SOURCES}, config["swimmer"]).items():
+    _stop_gap = approach_stop_gap([RUN_SPECS[member] for member in _members])
+    if start_clearance(run_swimmer(config["swimmer"], config["beat"], _spec), _spec)[1] >= _stop_gap:
+        SHARED_APPROACHES[_name] = {"spec": _spec, "stop_gap": _stop_gap, "members": _members}
+APPROACH_OF = {member: name for name, approach in SHARED_APPROACHES.items() for member in approach["members"]}
+APPROACH_PATTERN = "|".join(re.escape(name) for name in SHARED_APPROACHES) or "(?!)"
+
+
+def shared_approach_table(name):
+    """The table of the approach the run ``name`` goes on from, or none ([])."""
+    return f"results/approaches/{APPROACH_OF[name]}.parquet" if name in APPROACH_OF else []
 
 
 def prefix_source(wildcards):

@@ -7,6 +7,8 @@ wildcard_constraints:
 
 
 rule sweep_member:
+    input:
+        approach=lambda wildcards: shared_approach_table(f"{wildcards.sweep}/{wildcards.member}"),
     output:
         run_table_path("{sweep}/{member}"),
     params:

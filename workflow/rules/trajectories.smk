@@ -50,6 +50,8 @@ wildcard_constraints:
 
 
 rule long_time_run:
+    input:
+        approach=lambda wildcards: shared_approach_table(wildcards.run),
     output:
         run_table_path("{run}"),
     params:
@@ -68,6 +70,32 @@ rule long_time_run:
         "../../envs/leishsim.yaml"
     script:
         "../scripts/long_time_run.py"
+
+
+# The approach shared by runs that differ in their wall force alone (common.smk:
+# SHARED_APPROACHES), from which each of them goes on.
+rule shared_approach:
+    output:
+        "results/approaches/{approach}.parquet",
+    wildcard_constraints:
+        approach=APPROACH_PATTERN,
+    params:
+        code=script_code("shared_approach.py"),
+        swimmer=config["swimmer"],
+        beat=config["beat"],
+        run=lambda wildcards: SHARED_APPROACHES[wildcards.approach]["spec"].as_config(),
+        stop_gap=lambda wildcards: SHARED_APPROACHES[wildcards.approach]["stop_gap"],
+        checkpoint="results/checkpoints/approaches/{approach}.parquet",
+        checkpoint_beats=config["long_time"]["checkpoint_beats"],
+    threads: 1
+    log:
+        "results/logs/approaches/{approach}.log",
+    benchmark:
+        "results/benchmarks/approaches/{approach}.tsv"
+    conda:
+        "../../envs/leishsim.yaml"
+    script:
+        "../scripts/shared_approach.py"
 
 
 # A run that is the first part of another (common.smk: PREFIX_SOURCES) is cut from it; the

@@ -136,6 +136,21 @@ def step_check_runs(runs, *, production, refined, finest=None):
 PREFIX_MAX_RATIO = 2.0
 
 
+def run_identity(spec, swimmer, *, ignoring=()):
+    """The settings of ``spec`` that make its trajectory, less the keys ``ignoring``, as a
+    hashable key: runs of equal keys differ in those keys alone. A body change that changes
+    nothing (``body_length`` equal to the ``swimmer`` config's, a ``body_volume_factor`` of
+    1) counts as none: it scales the body by exactly 1."""
+    config = spec.as_config()
+    if config.get("body_length") == swimmer.get("body_length"):
+        config.pop("body_length")
+    if config.get("body_volume_factor") == 1.0:
+        config.pop("body_volume_factor")
+    for key in ignoring:
+        config.pop(key)
+    return tuple(sorted(config.items()))
+
+
 def prefix_sources(runs, swimmer):
     """{name: source} for each run of ``runs`` ({name: RunSpec}) that is the first part of
     another, its source: the same swimmer, start, start phase, force and step, only fewer
@@ -147,19 +162,13 @@ def prefix_sources(runs, swimmer):
     on the grid of the largest step (beats × steps_per_beat whole), where every step the
     source takes lands rather than passes; a run that ends elsewhere is simulated. A body
     change that changes nothing (``body_length`` equal to the ``swimmer`` config's, a
-    ``body_volume_factor`` of 1) counts as none. From the longest run of a group down
+    ``body_volume_factor`` of 1) counts as none (:func:`run_identity`). From the longest run of a group down
     (by name among equals), each run is cut from the shortest simulated run at least as
     long, if that one is short enough, and is simulated otherwise; a source is never cut.
     """
     groups = {}
     for name, spec in runs.items():
-        config = spec.as_config()
-        if config.get("body_length") == swimmer.get("body_length"):
-            config.pop("body_length")
-        if config.get("body_volume_factor") == 1.0:
-            config.pop("body_volume_factor")
-        config.pop("beats")
-        groups.setdefault(tuple(sorted(config.items())), []).append(name)
+        groups.setdefault(run_identity(spec, swimmer, ignoring=("beats",)), []).append(name)
     sources = {}
     for names in groups.values():
         longest_first = sorted(names, key=lambda name: (-runs[name].beats, name))
@@ -173,3 +182,32 @@ def prefix_sources(runs, swimmer):
             else:
                 simulated = name
     return sources
+
+
+def shared_approach_groups(runs, swimmer):
+    """{approach name: (approach spec, member names)} for the runs of ``runs`` ({name:
+    RunSpec}) that differ in ``wall_force`` and ``beats`` alone (:func:`run_identity`), two
+    or more of them with at least one force: the runs whose first steps, until the swimmer
+    comes within the force's reach, are the same (:mod:`leishsim.dynamics.integrate`).
+
+    The approach spec is the group's without the force, for the beats of its shortest run
+    down to a whole number of largest steps, so that every step it takes is one each member
+    takes (a step never crosses the grid of the largest step); a group whose shortest run
+    is shorter than one largest step has none. The approach is named after its first
+    member by name. Pass the runs that are simulated, not those cut from others.
+    """
+    groups = {}
+    for name in sorted(runs):
+        groups.setdefault(run_identity(runs[name], swimmer, ignoring=("beats", "wall_force")), []).append(name)
+    approaches = {}
+    for names in groups.values():
+        specs = [runs[name] for name in names]
+        if len(names) < 2 or not any(spec.wall_force > 0 for spec in specs):
+            continue
+        shortest = min(specs, key=lambda spec: spec.beats)
+        largest_steps = math.floor(shortest.beats * shortest.steps_per_beat + 1e-9)
+        if largest_steps < 1:
+            continue
+        approaches[names[0]] = (shortest.with_values(wall_force=0.0, beats=largest_steps / shortest.steps_per_beat),
+                                names)
+    return approaches

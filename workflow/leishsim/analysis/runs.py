@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from leishsim.analysis.run_spec import RunSpec
+from leishsim.analysis.run_spec import RunSpec, run_identity
 from leishsim.dynamics import StepControl, WallForce, simulate
 from leishsim.dynamics.integrate import trajectory_prefix
 from leishsim.swimmer.frames import rolled_orientation
@@ -27,7 +27,7 @@ def run_swimmer(swimmer, beat, run):
     return VirtualPromastigote(morphology, cell.beat)
 
 
-def simulate_run(cell, run, *, checkpoint=None):
+def simulate_run(cell, run, *, checkpoint=None, approach=None):
     """Simulate a :class:`~leishsim.analysis.run_spec.RunSpec` from (θ, h, ψ) at t0 = start_phase · T for ``beats``
     periods: a trajectory table (:func:`~leishsim.dynamics.integrate.simulate`).
 
@@ -35,12 +35,58 @@ def simulate_run(cell, run, *, checkpoint=None):
     positive ``wall_force`` is the strength g of the repulsive force (range 0.02), zero
     means none, and the run then stops at contact. ``checkpoint``: a
     :class:`~leishsim.dynamics.checkpoint.Checkpoint` to resume from and save to.
+    ``approach``: the table of :func:`simulate_shared_approach` for this run's group, checked
+    against the run by :func:`approach_problem`; the run goes on from it where the checkpoint
+    holds nothing, row for row the run from its start.
     """
-    x0 = np.array([run.h, 0.0, 0.0])
-    force = WallForce(run.wall_force) if run.wall_force > 0 else None
-    return simulate(cell, x0=x0, orientation=rolled_orientation(run.theta, run.roll),
+    return _simulate_spec(cell, run, checkpoint=checkpoint, resume_from=approach)
+
+
+def _simulate_spec(cell, run, **options):
+    """:func:`~leishsim.dynamics.integrate.simulate` of the run spec's start, duration, step and force."""
+    return simulate(cell, x0=np.array([run.h, 0.0, 0.0]), orientation=rolled_orientation(run.theta, run.roll),
                     duration=run.beats * cell.period, t0=run.start_phase * cell.period, control=_control(cell, run),
-                    wall=True, wall_force=force, checkpoint=checkpoint)
+                    wall=True, wall_force=repulsive_force(run), **options)
+
+
+def repulsive_force(run):
+    """The run's :class:`~leishsim.dynamics.wall_force.WallForce`, or None for ``wall_force`` 0."""
+    return WallForce(run.wall_force) if run.wall_force > 0 else None
+
+
+def approach_stop_gap(members):
+    """The gap at which the shared approach of the run specs ``members`` stops: the largest
+    reach of their wall forces (:attr:`~leishsim.dynamics.wall_force.WallForce.reach`)."""
+    return max(repulsive_force(run).reach for run in members if run.wall_force > 0)
+
+
+def simulate_shared_approach(cell, approach, stop_gap, *, checkpoint=None):
+    """The shared approach of a group of runs that differ in their wall force alone
+    (:func:`~leishsim.analysis.run_spec.shared_approach_groups`): the run spec ``approach``
+    (no force) until a step would evaluate the swimmer below ``stop_gap``, its table with
+    the start velocities a run resumes from (:func:`~leishsim.dynamics.integrate.simulate`)."""
+    if approach.wall_force != 0:
+        raise ValueError(f"a shared approach is simulated without the force, got wall_force = {approach.wall_force:g}")
+    return _simulate_spec(cell, approach, checkpoint=checkpoint, stop_gap=stop_gap, keep_start_velocities=True)
+
+
+def approach_problem(parameters, swimmer, beat, run):
+    """Why the shared approach of provenance ``parameters`` (``swimmer``, ``beat``, ``run``:
+    its spec, ``stop_gap``) is not the start of ``run`` of the ``swimmer`` and ``beat``
+    config sections, or None: another swimmer or beat, a spec that differs in more than the
+    force and the beats, a force or a stop gap below the run's force's reach."""
+    approach = RunSpec.from_config(parameters["run"])
+    if parameters["swimmer"] != swimmer or parameters["beat"] != beat:
+        return "it is of another swimmer or beat"
+    if run_identity(approach, swimmer, ignoring=("beats", "wall_force")) != run_identity(
+            run, swimmer, ignoring=("beats", "wall_force")):
+        return f"its run {approach.as_config()} differs from this one in more than wall_force and beats"
+    if approach.wall_force != 0:
+        return f"it was simulated with wall_force = {approach.wall_force:g}"
+    if run.wall_force > 0 and not parameters["stop_gap"] >= repulsive_force(run).reach:
+        return (f"it stops at a gap of {parameters['stop_gap']:g}, below the reach {repulsive_force(run).reach:g} "
+                "of this run's force")
+    return None
 
 
 def run_prefix(trajectory, cell, run):

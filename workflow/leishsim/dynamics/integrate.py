@@ -53,6 +53,14 @@ halvings below Δt_min).
 A long run logs its progress every few seconds (:class:`leishsim.progress.Progress`) and,
 given a :class:`~leishsim.dynamics.checkpoint.Checkpoint`, saves its table every few beats
 and resumes from the saved state, row for row the uninterrupted trajectory.
+
+Runs that differ only in their wall force share their approach: the force is exactly zero
+while every surface node lies at or above its reach (:attr:`WallForce.reach
+<leishsim.dynamics.wall_force.WallForce.reach>`), so until a step first evaluates the
+swimmer below it, the runs with the force and the run without take the same steps, to the
+bit. A run without the force given ``stop_gap`` ends there (status "stopped"), its table
+keeps the start velocities (``keep_start_velocities``), and each run of the group goes on
+from it (``resume_from``) as from its own checkpoint.
 """
 
 import logging
@@ -156,18 +164,26 @@ def _start_velocity(row):
 
 
 def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_force=None, t0=0.0,
-             quadrature=None, checkpoint=None):
+             quadrature=None, checkpoint=None, resume_from=None, stop_gap=None, keep_start_velocities=False):
     """Integrate the swimmer from (x0, orientation) at t0 for ``duration``: a trajectory table.
 
     Columns: t, x0_1..x0_3, q_11..q_33 (the rotation Q row by row), theta and roll (the
     axis angle θ and the roll ψ of :mod:`leishsim.swimmer.frames`, radians), min_gap (lowest
     x̂1 of the surface; +inf without a wall), step (the Δt that led to the row), beat_phase
-    (fraction of the cycle) and status ("running", and on the last row "completed" or
-    "contact"). The run ends on the clock's tick nearest t0 + duration (within
+    (fraction of the cycle) and status ("running", and on the last row "completed",
+    "contact" or "stopped"). The run ends on the clock's tick nearest t0 + duration (within
     max_step/2^(K+1), K = finest_level + FORCE_HALVINGS). With a ``checkpoint`` whose
     saved table belongs to these parameters, the run goes on from its last row; the table
     is saved every ``checkpoint.every`` time units.
     The caller removes the checkpoint once the table is safely written.
+
+    ``resume_from``: where the checkpoint holds nothing, a table of ``keep_start_velocities``
+    whose rows this run's would be (a shared approach, module docstring; the caller
+    vouches for it): the run goes on from its last row at or before the run's end.
+    ``stop_gap``: the run ends (status "stopped") at the last accepted state from which its
+    next step would evaluate the swimmer (predictor or corrector) with a gap below it.
+    ``keep_start_velocities``: keep the columns :data:`VELOCITY_COLUMNS` (NaN on the last
+    row), which a run resuming from the table needs.
     """
     x = np.asarray(x0, dtype=float).copy()
     Q = nearest_rotation(np.asarray(orientation, dtype=float))
@@ -184,12 +200,14 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
                                    wall_force=wall_force, quadrature=quadrature, guess=guess)
 
     def admissible(gap):
+        if stop_gap is not None and gap < stop_gap:
+            raise _BelowStopGap
         return gap > (control.contact_gap if wall_force is None else 0.0)
 
     def predict(start_ticks, steps, position, rotation, U, W):
         """(Δt, the predictor's solve) of the step of ``steps`` ticks from ``start_ticks`` at
         (position, rotation) with start velocity (U, Ω), or None if the predictor's state is
-        inadmissible."""
+        inadmissible; _BelowStopGap if it is below ``stop_gap``."""
         at = start_ticks + steps
         dt = clock.time(at) - clock.time(start_ticks)
         x_p, Q_p = position + dt * U, rotation_from_vector(dt * W) @ rotation
@@ -211,6 +229,10 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
         return ((x_new, Q_new), new_gap, predicted) if admissible(new_gap) else None
 
     saved = checkpoint.load() if checkpoint is not None else None
+    source = None if saved is None else f"checkpoint {checkpoint.path}"
+    if saved is None and resume_from is not None:
+        ending = [clock.ticks(t) <= end for t in resume_from["t"]]
+        saved, source = resume_from[ending].reset_index(drop=True).assign(status="running"), "the table given"
     predicted = None  # the last step's predictor solve: the same time, nearly the same state
     if saved is None:
         gap = gap_of(ticks, x, Q)
@@ -223,7 +245,7 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
             t_before, x_before, Q_before = trajectory_state(rows[-2])
             ticks_before = clock.ticks(t_before)
             _, predicted = predict(ticks_before, ticks - ticks_before, x_before, Q_before, *_start_velocity(rows[-2]))
-        log.info("resumed from checkpoint %s at t = %.6g (%d steps done)", checkpoint.path, t, len(rows) - 1)
+        log.info("resumed from %s at t = %.6g (%d steps done)", source, t, len(rows) - 1)
 
     def next_save(time):
         """The first multiple of ``checkpoint.every`` after ``time``, counted from t0."""
@@ -245,10 +267,14 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
         # a step starts on its own grid and ends by the end of the run
         while ticks % clock.step_ticks(level) or ticks + clock.step_ticks(level) > end:
             level += 1
-        state = heun_step(clock.step_ticks(level), start)
-        while state is None and level < finest:
-            level += 1
+        try:
             state = heun_step(clock.step_ticks(level), start)
+            while state is None and level < finest:
+                level += 1
+                state = heun_step(clock.step_ticks(level), start)
+        except _BelowStopGap:
+            status = "stopped"
+            break
         if state is None and wall_force is not None:
             raise RuntimeError(f"step size underflow at t = {clock.time(ticks):g}: "
                                "the wall force does not stop the swimmer")
@@ -266,7 +292,12 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
                 save_at = next_save(t)
     rows[-1]["status"] = status
     progress.finish(clock.time(ticks) - t0, steps=len(rows) - 1, gap=gap, status=status)
-    return pd.DataFrame(rows).drop(columns=list(VELOCITY_COLUMNS))
+    table = pd.DataFrame(rows)
+    return table if keep_start_velocities else table.drop(columns=list(VELOCITY_COLUMNS))
+
+
+class _BelowStopGap(Exception):
+    """A step of :func:`simulate` would evaluate the swimmer below its ``stop_gap``."""
 
 
 def trajectory_prefix(trajectory, *, duration, control, t0, period):

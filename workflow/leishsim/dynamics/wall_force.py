@@ -36,6 +36,12 @@ class WallForce:
         if not self.strength >= 0 or not self.range > 0:
             raise ValueError(f"WallForce needs strength ≥ 0 and range > 0, got {self.strength}, {self.range}")
 
+    @property
+    def reach(self):
+        """The height cutoff × range at or above which the force is exactly zero: an element
+        whose nodes all lie there is left out."""
+        return self.cutoff * self.range
+
     def density(self, distance):
         """Force per area along x̂1 at distance d > 0 from the wall, g / (e^{d/l} − 1)."""
         return self.strength / np.expm1(np.asarray(distance, dtype=float) / self.range)
@@ -46,7 +52,7 @@ class WallForce:
         heights = geometry[:, :, 0]
         if heights.min() <= 0:  # at a node; the quadrature points below catch an element that dips between them
             raise ValueError("the swimmer's surface touches the wall, where the repulsive force is unbounded")
-        near = np.flatnonzero(heights.min(axis=1) < self.cutoff * self.range)
+        near = np.flatnonzero(heights.min(axis=1) < self.reach)
         spreads = np.ptp(heights[near], axis=1)
         levels = np.clip(np.ceil(np.log2(np.maximum(2.0 * spreads / self.range, 1.0))), 0, MAX_LEVEL).astype(int)
         force, torque = np.zeros(3), np.zeros(3)
