@@ -182,8 +182,8 @@ def simulate(swimmer, *, x0, orientation, duration, control, wall=True, wall_for
     vouches for it): the run goes on from its last row at or before the run's end.
     ``stop_gap``: the run ends (status "stopped") at the last accepted state from which its
     next step would evaluate the swimmer (predictor or corrector) with a gap below it.
-    ``keep_start_velocities``: keep the columns :data:`VELOCITY_COLUMNS` (NaN on the last
-    row), which a run resuming from the table needs.
+    ``keep_start_velocities``: keep the columns :data:`VELOCITY_COLUMNS` (NaN on a last row
+    that no step started from), which a run resuming from the table needs.
     """
     x = np.asarray(x0, dtype=float).copy()
     Q = nearest_rotation(np.asarray(orientation, dtype=float))
