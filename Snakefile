@@ -48,6 +48,9 @@ for _file in workflow.overwrite_configfiles:
 report: "workflow/report/workflow.rst"
 
 
+# Every job takes one thread: on the two cores the paper run is timed on, two jobs of one
+# thread do more work than one job of two (README, Performance). Where cores would idle,
+# --set-threads RULE=N gives a rule's jobs more.
 include: "workflow/rules/common.smk"
 include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/validation.smk"

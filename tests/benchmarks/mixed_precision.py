@@ -11,7 +11,7 @@ contact (the study's third configuration), at its phase nearest the wall, on eac
   unknowns), with the GMRES iterations the latter took;
 - the largest difference of the swimmer's (U, Ω) between the two, over the largest of U (Ω);
 
-against the LU yardstick (984 × 984, default threads) timed before and after. Two threads,
+against the LU yardstick (984 × 984, default threads) timed before and after. One thread,
 as the study's jobs run. Run: python tests/benchmarks/mixed_precision.py [POINTS BANDS RINGS ...]
 """
 
@@ -22,8 +22,8 @@ from pathlib import Path
 
 from yardstick import THREAD_VARIABLES, lu_seconds_default_threads  # tests/benchmarks/
 
-for variable in THREAD_VARIABLES:  # two threads, as the study's jobs (threads: 2)
-    os.environ[variable] = "2"
+for variable in THREAD_VARIABLES:  # one thread, as the study's jobs
+    os.environ[variable] = "1"
 
 import numpy as np  # noqa: E402 (after the thread count)
 import yaml  # noqa: E402
@@ -59,7 +59,7 @@ def counting_products():
 
 
 def main(meshes):
-    configure_threads(2)
+    configure_threads(1)
     counting_products()
     lu = lu_seconds_default_threads(984)
     print(f"yardstick: scipy.linalg.lu_factor of 984 x 984, default threads: {1e3 * lu:.1f} ms")

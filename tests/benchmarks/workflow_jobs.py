@@ -13,7 +13,7 @@ config/config.yaml, it runs Snakemake on
 
 A one-beat run compiles the kernels first, so that no timed job carries the compilation.
 The long-time runs and the plane run on one core (--cores 1, so no job shares the machine);
-the near-contact jobs, which take two threads each, on two. Each figure is printed in
+the near-contact jobs, of one thread each as every job, on two (two at a time). Each figure is printed in
 seconds and in dense-LU equivalents: the seconds over scipy.linalg.lu_factor of the paper's
 984 × 984 system with the default threads, timed in the same run.
 Run: python tests/benchmarks/workflow_jobs.py [long_time] [phase_plane] [near_contact] [--keep DIR]

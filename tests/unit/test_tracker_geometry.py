@@ -11,7 +11,7 @@ from scipy.optimize import minimize_scalar
 from scipy.special import erf, i0e
 
 from leishsim.video.track import (LINE_SCALES_UM, TrackingSettings, _chain_darkness, _follow_tip, _line_scale_px,
-                                  _spline_resample, _unblur)
+                                  _ridge_from_hessian, _spline_resample, _unblur)
 
 
 def _gaussian_line_image(sigma_px, size=(160, 160), row=80.0):
@@ -132,3 +132,16 @@ def test_the_chain_darkness_skips_only_the_terms_beyond_its_cutoff():
     terms = np.where(squared < 74.0 * sigma**2, spacing * np.exp(-0.5 * squared / sigma**2), 0.0)
     expected = np.array([math.fsum(row) for row in terms])
     assert np.allclose(_chain_darkness(at, line, spacing, sigma), expected, rtol=1e-14, atol=0.0)
+
+
+def test_the_compiled_ridge_strength_is_the_array_expression_to_the_bit():
+    rng = np.random.default_rng(5)
+    dxx, dyy, dxy = (rng.normal(0.0, 1e-3, (97, 131)).astype(np.float32) for _ in range(3))
+    dxy[:3] = 0.0
+    dxx[:3], dyy[:3] = 0.0, rng.normal(0.0, 1e-3, (3, 131)).astype(np.float32)  # λ_min = 0 or dyy: signed zeros
+    scale_px = 1.37
+    lowest = 0.5 * (dxx + dyy) - np.sqrt(0.25 * (dxx - dyy) ** 2 + dxy**2)
+    expected = scale_px**2 * np.maximum(0.0, -lowest)
+    compiled = _ridge_from_hessian(dxx, dyy, dxy, np.float32(scale_px**2))
+    assert compiled.dtype == expected.dtype == np.float32
+    assert np.array_equal(compiled.view(np.uint32), expected.view(np.uint32))

@@ -8,7 +8,6 @@ rule drag_difference:
         code=script_code("drag_difference.py"),
         swimmer=config["swimmer"],
         table=config["drag_difference"],
-    threads: 2
     log:
         "results/logs/drag_difference.log",
     benchmark:
@@ -52,7 +51,6 @@ rule drag_illustration:
         code=script_code("drag_illustration.py"),
         swimmer=config["swimmer"],
         configuration=config["figures"]["configuration"],
-    threads: 2
     log:
         "results/logs/drag_illustration.log",
     benchmark:

@@ -22,7 +22,6 @@ rule phase_plane_chunk:
         theta_indices=lambda wildcards: plane_chunks(wildcards.plane)[int(wildcards.chunk)],
         n_phases=config["phase_planes"]["n_phases"],
         contact_gap=config["phase_planes"]["contact_gap"],
-    threads: 1
     log:
         "results/logs/phase_planes/{plane}/chunk_{chunk}.log",
     benchmark:

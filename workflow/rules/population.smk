@@ -20,7 +20,6 @@ rule population_cell:
         swimmer=config["swimmer"],
         checkpoint="results/checkpoints/population/{source}/{cell}.parquet",
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
-    threads: 1
     log:
         "results/logs/population/{source}/{cell}.log",
     benchmark:

@@ -18,7 +18,6 @@ rule sweep_member:
         run=lambda wildcards: SWEEP_RUNS[wildcards.sweep][int(wildcards.member)].as_config(),
         checkpoint=run_table_path("{sweep}/{member}", root="results/checkpoints"),
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
-    threads: 1
     log:
         "results/logs/sweeps/{sweep}/{member}.log",
     benchmark:

@@ -9,7 +9,6 @@ rule free_swimming:
         swimmer=config["swimmer"],
         beat=config["beat"],
         run=config["free_swimming"],
-    threads: 2
     log:
         "results/logs/free_swimming.log",
     benchmark:
@@ -61,7 +60,6 @@ rule long_time_run:
         run=lambda wildcards: LONG_TIME_RUNS[wildcards.run].as_config(),
         checkpoint=run_table_path("{run}", root="results/checkpoints"),
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
-    threads: 1
     log:
         "results/logs/trajectories/{run}.log",
     benchmark:
@@ -87,7 +85,6 @@ rule shared_approach:
         stop_gap=lambda wildcards: SHARED_APPROACHES[wildcards.approach]["stop_gap"],
         checkpoint="results/checkpoints/approaches/{approach}.parquet",
         checkpoint_beats=config["long_time"]["checkpoint_beats"],
-    threads: 1
     log:
         "results/logs/approaches/{approach}.log",
     benchmark:
@@ -179,7 +176,6 @@ rule beat_plane_roll_rates:
         grid={key: ALIGNMENT_RATES[key] for key in ("theta_over_pi", "h")},
         n_phases=config["phase_planes"]["n_phases"],
         contact_gap=config["phase_planes"]["contact_gap"],
-    threads: 2
     log:
         "results/logs/trajectories/beat_plane_roll_rates.log",
     benchmark:

@@ -8,7 +8,6 @@ rule solver_validation:
     params:
         code=script_code("solver_validation.py"),
         validation=config["validation"],
-    threads: 2
     log:
         "results/logs/solver_validation.log",
     benchmark:
@@ -25,7 +24,6 @@ rule solver_convergence:
     params:
         code=script_code("solver_convergence.py"),
         levels=config["validation"]["convergence_subdivisions"],
-    threads: 2
     log:
         "results/logs/solver_convergence.log",
     benchmark:
@@ -102,8 +100,6 @@ rule near_contact_configuration:
         refined_quadrature=NEAR_CONTACT["refined_quadrature"],
         n_phases=NEAR_CONTACT["n_phases"],
         refine_below_gap=NEAR_CONTACT["refine_below_gap"],
-    # two threads for the LU of the finest mesh, whose job holds about 5 GB
-    threads: 2
     log:
         "results/logs/validation/near_contact_{configuration}.log",
     benchmark:

@@ -22,7 +22,7 @@ set-resources:
     mem_mb: 4000
   sweep_member:
     runtime: 120
-  near_contact_configuration:  # the finest flagellum mesh: about 5 GB, 8 min on 2 cores
+  near_contact_configuration:  # the finest flagellum mesh: about 4 GB, 3 min on one core
     mem_mb: 8000
     runtime: 60
   population_cell:     # a measured cell's own mesh, up to 200 bands: 20 phase states of

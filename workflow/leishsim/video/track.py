@@ -208,13 +208,32 @@ def _largest_blob(mask, opening_px):
 
 
 def _ridge_strength(darkness, scale_px):
-    """σ² · max(0, −λ_min) of the Hessian of the Gaussian-smoothed darkness (bright ridges)."""
+    """σ² · max(0, −λ_min) of the Hessian of the Gaussian-smoothed darkness (bright ridges),
+    (h, w) float32 as the darkness (h, w): the second derivatives are 3 × 3 Sobel
+    differences over their weight 4, and λ_min = (dxx + dyy)/2 − √((dxx − dyy)²/4 + dxy²)."""
     smooth = cv2.GaussianBlur(darkness, (0, 0), scale_px)
-    dxx = cv2.Sobel(smooth, cv2.CV_32F, 2, 0, ksize=3) / 4.0
-    dyy = cv2.Sobel(smooth, cv2.CV_32F, 0, 2, ksize=3) / 4.0
-    dxy = cv2.Sobel(smooth, cv2.CV_32F, 1, 1, ksize=3) / 4.0
-    lowest = 0.5 * (dxx + dyy) - np.sqrt(0.25 * (dxx - dyy) ** 2 + dxy**2)
-    return scale_px**2 * np.maximum(0.0, -lowest)
+    dxx, dyy, dxy = (cv2.Sobel(smooth, cv2.CV_32F, dx, dy, ksize=3, scale=0.25) for dx, dy in ((2, 0), (0, 2), (1, 1)))
+    return _ridge_from_hessian(dxx, dyy, dxy, np.float32(scale_px**2))
+
+
+@njit(cache=True)
+def _ridge_from_hessian(dxx, dyy, dxy, weight):
+    """weight · max(0, −λ_min) of the Hessian (dxx, dyy, dxy), each (h, w) float32, per
+    pixel in one pass: (h, w) float32. Every operation is in float32, in the order that
+    NumPy's array expression of :func:`_ridge_strength` took, so the result is the same to
+    the bit (unit test); the expression made ten temporary frames, and measuring a video's
+    blur (:func:`line_scale_um`, 53 scales on 16 frames) took 1.3 times as long with it."""
+    out = np.empty_like(dxx)
+    half, quarter, zero = np.float32(0.5), np.float32(0.25), np.float32(0.0)
+    for i in range(dxx.shape[0]):
+        for j in range(dxx.shape[1]):
+            difference = dxx[i, j] - dyy[i, j]
+            lowest = half * (dxx[i, j] + dyy[i, j]) - np.sqrt(quarter * (difference * difference)
+                                                               + dxy[i, j] * dxy[i, j])
+            # max(0, −λ) as np.maximum(0.0, ·) gives it: −λ itself where it is −0 or NaN
+            negated = -lowest
+            out[i, j] = weight * (zero if negated < zero else negated)
+    return out
 
 
 def _hysteresis(ridge, high, low, body_zone):
