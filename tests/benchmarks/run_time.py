@@ -1,10 +1,12 @@
 """The job-seconds of a workflow run, per rule family, from its ``benchmark:`` files.
 
 Every heavy rule writes Snakemake's benchmark record (results/benchmarks/**/*.tsv: the
-job's wall seconds ``s``, its CPU seconds, its peak memory). This sums them per family,
-so that a run's time can be read as where it went: the families are the folders and file
-names the rules write them under (below). A job of two threads counts its wall seconds,
-as the scheduler holds both cores for them.
+job's wall seconds ``s``, its peak memory, its CPU seconds). This sums the wall seconds per
+family, so that a run's time can be read as where it went: the families are the folders and
+file names the rules write them under (below). A job of several threads counts its wall
+seconds, as the scheduler holds its cores for them. The CPU seconds are left out: Snakemake
+samples them every half second for a job's first 15 s and every 30 s after, so a record
+misses up to the last 30 s of its job (the paper run's records read about 15, 45, 75, … s).
 Run: python tests/benchmarks/run_time.py [results/]
 """
 
@@ -38,21 +40,19 @@ def family(relative):
 
 
 def job_seconds(results):
-    """One row per family: jobs, job_seconds (wall), cpu_seconds, longest (wall, one job),
-    sorted by job_seconds; a last row "all" sums them."""
+    """One row per family: jobs, job_seconds (wall), longest (wall, one job), sorted by
+    job_seconds; a last row "all" sums them."""
     root = Path(results) / "benchmarks"
     records = []
     for path in sorted(root.rglob("*.tsv")):
         record = pd.read_csv(path, sep="\t").iloc[-1]  # the last repeat, as Snakemake writes one per run
-        records.append({"family": family(path.relative_to(root).as_posix()), "seconds": float(record["s"]),
-                        "cpu": float(record.get("cpu_time", float("nan")))})
+        records.append({"family": family(path.relative_to(root).as_posix()), "seconds": float(record["s"])})
     if not records:
         raise FileNotFoundError(f"no benchmark records under {root}: run the workflow first")
     table = pd.DataFrame(records).groupby("family").agg(jobs=("seconds", "size"), job_seconds=("seconds", "sum"),
-                                                        cpu_seconds=("cpu", "sum"), longest=("seconds", "max"))
+                                                        longest=("seconds", "max"))
     table = table.sort_values("job_seconds", ascending=False)
-    table.loc["all"] = [table["jobs"].sum(), table["job_seconds"].sum(), table["cpu_seconds"].sum(),
-                        table["longest"].max()]
+    table.loc["all"] = [table["jobs"].sum(), table["job_seconds"].sum(), table["longest"].max()]
     return table
 
 

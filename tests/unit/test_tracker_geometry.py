@@ -4,6 +4,7 @@ placed where a blurred line ends."""
 
 import math
 
+import cv2
 import numpy as np
 import pytest
 from scipy.interpolate import CubicSpline
@@ -11,7 +12,7 @@ from scipy.optimize import minimize_scalar
 from scipy.special import erf, i0e
 
 from leishsim.video.track import (LINE_SCALES_UM, TrackingSettings, _chain_darkness, _follow_tip, _line_scale_px,
-                                  _ridge_from_hessian, _spline_resample, _unblur)
+                                  _ridge_strength, _spline_resample, _unblur)
 
 
 def _gaussian_line_image(sigma_px, size=(160, 160), row=80.0):
@@ -136,12 +137,14 @@ def test_the_chain_darkness_skips_only_the_terms_beyond_its_cutoff():
 
 def test_the_compiled_ridge_strength_is_the_array_expression_to_the_bit():
     rng = np.random.default_rng(5)
-    dxx, dyy, dxy = (rng.normal(0.0, 1e-3, (97, 131)).astype(np.float32) for _ in range(3))
-    dxy[:3] = 0.0
-    dxx[:3], dyy[:3] = 0.0, rng.normal(0.0, 1e-3, (3, 131)).astype(np.float32)  # λ_min = 0 or dyy: signed zeros
-    scale_px = 1.37
-    lowest = 0.5 * (dxx + dyy) - np.sqrt(0.25 * (dxx - dyy) ** 2 + dxy**2)
-    expected = scale_px**2 * np.maximum(0.0, -lowest)
-    compiled = _ridge_from_hessian(dxx, dyy, dxy, np.float32(scale_px**2))
-    assert compiled.dtype == expected.dtype == np.float32
-    assert np.array_equal(compiled.view(np.uint32), expected.view(np.uint32))
+    darkness, _ = _gaussian_line_image(1.1)
+    darkness = np.maximum(0.0, darkness + rng.normal(0.0, 0.05, darkness.shape)).astype(np.float32)
+    darkness[:40] = 0.0  # a flat stretch: λ_min = ±0 there, and the signs of zero must agree too
+    for scale_px in (0.5, 1.37, 2.4):
+        smooth = cv2.GaussianBlur(darkness, (0, 0), scale_px)
+        dxx, dyy, dxy = (cv2.Sobel(smooth, cv2.CV_32F, dx, dy, ksize=3) / 4.0 for dx, dy in ((2, 0), (0, 2), (1, 1)))
+        lowest = 0.5 * (dxx + dyy) - np.sqrt(0.25 * (dxx - dyy) ** 2 + dxy**2)
+        expected = scale_px**2 * np.maximum(0.0, -lowest)
+        compiled = _ridge_strength(darkness, scale_px)
+        assert compiled.dtype == expected.dtype == np.float32
+        assert np.array_equal(compiled.view(np.uint32), expected.view(np.uint32))
