@@ -42,8 +42,8 @@ JOBS = {
 }
 
 
-def snakemake(root, *arguments):
-    subprocess.run([sys.executable, "-m", "snakemake", *arguments, "--configfile", "config/config.yaml"],
+def snakemake(root, *arguments, target):
+    subprocess.run([sys.executable, "-m", "snakemake", "--configfile", "config/config.yaml", *arguments, "--", target],
                    cwd=root, check=True, capture_output=True, text=True)
 
 
@@ -51,7 +51,7 @@ def job_seconds(root, job, threads):
     """The job's seconds on ``threads`` threads, alone on the machine, from its benchmark record."""
     rule, output, record = JOBS[job]
     (root / output).unlink(missing_ok=True)
-    snakemake(root, "--cores", str(threads), "--set-threads", f"{rule}={threads}", "--", output)
+    snakemake(root, "--cores", str(threads), "--set-threads", f"{rule}={threads}", target=output)
     return float(pd.read_csv(root / "results" / "benchmarks" / record, sep="\t")["s"].iloc[-1])
 
 
@@ -61,7 +61,7 @@ def main(jobs, repeats):
     with tempfile.TemporaryDirectory() as folder:
         root = copy_workflow(Path(folder) / "workflow")
         for job in jobs:
-            snakemake(root, "--cores", "2", "--", JOBS[job][1])  # its inputs, and the kernels compiled
+            snakemake(root, "--cores", "2", target=JOBS[job][1])  # its inputs, and the kernels compiled
             times = {2: [], 1: []}
             for _ in range(repeats):
                 for threads in times:
