@@ -11,8 +11,8 @@ from scipy.interpolate import CubicSpline
 from scipy.optimize import minimize_scalar
 from scipy.special import erf, i0e
 
-from leishsim.video.track import (LINE_SCALES_UM, TrackingSettings, _chain_darkness, _follow_tip, _line_scale_px,
-                                  _ridge_strength, _spline_resample, _unblur)
+from leishsim.video.track import (LINE_SCALES_UM, TrackingSettings, _breadth_first_path, _chain_darkness, _follow_tip,
+                                  _line_scale_px, _longest_path_from, _ridge_strength, _spline_resample, _unblur, _upper_percentile)
 
 
 def _gaussian_line_image(sigma_px, size=(160, 160), row=80.0):
@@ -148,3 +148,74 @@ def test_the_compiled_ridge_strength_is_the_array_expression_to_the_bit():
         compiled = _ridge_strength(darkness, scale_px)
         assert compiled.dtype == expected.dtype == np.float32
         assert np.array_equal(compiled.view(np.uint32), expected.view(np.uint32))
+
+
+@pytest.mark.parametrize("percent", [99.9, 99.0, 90.0, 50.0, 33.3])
+def test_the_compiled_upper_percentile_is_numpys_to_the_bit(percent):
+    # both interpolation branches (γ below and above ½), ties, sorted and tiny images
+    rng = np.random.default_rng(11)
+    for trial in range(2000):
+        shape = (int(rng.integers(2, 60)), int(rng.integers(2, 60)))
+        image = (rng.random(shape) ** rng.uniform(0.5, 20.0)).astype(np.float32)
+        if trial % 3 == 0:
+            image = np.round(image * 20).astype(np.float32) / np.float32(20)
+        if trial % 5 == 0:
+            image = np.sort(image.ravel()).reshape(shape)
+        expected = np.percentile(image, percent)
+        found = _upper_percentile(image, percent)
+        assert found.dtype == expected.dtype == np.float32
+        assert found.view(np.uint32) == expected.view(np.uint32), (trial, shape)
+
+
+def _reference_breadth_first_path(skeleton, start):
+    """The breadth-first path as a dict of parents and a queue, neighbours row by row."""
+    parent, queue, last = {start: None}, [start], start
+    while queue:
+        last = queue.pop(0)
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                n = (last[0] + dy, last[1] + dx)
+                if (dy or dx) and 0 <= n[0] < skeleton.shape[0] and 0 <= n[1] < skeleton.shape[1] \
+                        and skeleton[n] and n not in parent:
+                    parent[n] = last
+                    queue.append(n)
+    path = []
+    while last is not None:
+        path.append((last[1], last[0]))
+        last = parent[last]
+    return np.array(path[::-1])
+
+
+def test_the_compiled_breadth_first_path_is_the_queue_of_parents():
+    rng = np.random.default_rng(13)
+    for trial in range(200):
+        skeleton = (rng.random((int(rng.integers(1, 30)), int(rng.integers(1, 30)))) < 0.45).astype(np.uint8)
+        ys, xs = np.nonzero(skeleton)
+        if len(ys) == 0:
+            continue
+        start = int(rng.integers(len(ys)))
+        expected = _reference_breadth_first_path(skeleton, (ys[start], xs[start]))
+        assert np.array_equal(_breadth_first_path(skeleton, ys[start], xs[start]), expected), trial
+
+
+def test_the_path_starts_at_the_skeleton_pixel_nearest_the_body_zone():
+    # against the nearest of every zone pixel: zones of blobs and scattered pixels, skeleton
+    # pixels outside the zone and inside it
+    rng = np.random.default_rng(17)
+    for trial in range(300):
+        shape = (int(rng.integers(8, 40)), int(rng.integers(8, 40)))
+        skeleton = (rng.random(shape) < 0.3).astype(np.uint8)
+        y, x = np.mgrid[:shape[0], :shape[1]]
+        zone = np.hypot(x - rng.uniform(0, shape[1]), (y - rng.uniform(0, shape[0])) * rng.uniform(0.5, 2)) \
+            < rng.uniform(1, 8)
+        zone |= rng.random(shape) < 0.01
+        if trial % 2:
+            skeleton[zone] = 0
+        ys, xs = np.nonzero(skeleton)
+        zy, zx = np.nonzero(zone)
+        if len(ys) == 0 or len(zy) == 0:
+            continue
+        squared = (xs[:, None] - zx[None]) ** 2 + (ys[:, None] - zy[None]) ** 2
+        start = int(np.argmin(squared.min(axis=1)))
+        expected = _reference_breadth_first_path(skeleton, (ys[start], xs[start]))
+        assert np.array_equal(_longest_path_from(skeleton, zone), expected), trial

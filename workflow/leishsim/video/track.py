@@ -29,7 +29,6 @@ Coordinates: image x = column, y = row; lengths in µm via ``um_per_px``.
 """
 
 import math
-from collections import deque
 from dataclasses import dataclass, replace
 
 import cv2
@@ -190,7 +189,7 @@ def _body_mask(darkness, smoothing_px, opening_px):
     edge crosses the true one.
     """
     smooth = cv2.GaussianBlur(darkness, (0, 0), smoothing_px)
-    top = np.percentile(smooth, 99.9)
+    top = _upper_percentile(smooth, 99.9)
     if top <= 0:
         return None
     blob = _largest_blob(smooth > 0.5 * top, opening_px)
@@ -199,12 +198,68 @@ def _body_mask(darkness, smoothing_px, opening_px):
     return _largest_blob(smooth > 0.5 * np.median(smooth[blob]), opening_px)
 
 
+def _upper_percentile(image, percent):
+    """``np.percentile(image, percent)`` of a finite float32 image (h, w), linear method, the
+    same to the bit, for a ``percent`` in the upper tail: the sorted values at ⌊v⌋ and ⌊v⌋ + 1,
+    v = (n − 1) percent/100, interpolated in float32 with the weights 1 − γ and γ (γ = v − ⌊v⌋,
+    rounded from float64), as NumPy's ``_lerp`` does. The two are found among the n − ⌊v⌋
+    largest values by a compiled heap in one pass: for the body's 99.9th percentile of a
+    256 × 256 frame 0.06 ms, against 0.6 ms for NumPy's partition of a copy (unit test)."""
+    values = image.ravel()
+    virtual = (values.size - 1) * (percent / 100)
+    below = math.floor(virtual)
+    if not 0 <= below < values.size - 1:
+        raise ValueError(f"percentile {percent} of {values.size} values has no upper neighbour")
+    low, high = _largest_two_of_top(values, values.size - below)
+    gamma = virtual - below
+    difference = high - low
+    if gamma >= 0.5:
+        return high - difference * np.float32(1.0 - gamma)
+    return low + difference * np.float32(gamma)
+
+
+@njit(cache=True)
+def _largest_two_of_top(values, count):
+    """(the count-th largest, the (count − 1)-th largest) of ``values`` (n,), count ≥ 2:
+    the ``count`` largest kept in a min-heap, whose root is the first and whose smaller
+    child of the root, once the root is set aside, the second."""
+    heap = np.empty(count, values.dtype)
+    size = 0
+    for value in values:
+        if size < count:
+            # sift up
+            k = size
+            size += 1
+            while k > 0 and heap[(k - 1) // 2] > value:
+                heap[k] = heap[(k - 1) // 2]
+                k = (k - 1) // 2
+            heap[k] = value
+        elif value > heap[0]:
+            # replace the root and sift down
+            k = 0
+            while True:
+                child = 2 * k + 1
+                if child >= count:
+                    break
+                if child + 1 < count and heap[child + 1] < heap[child]:
+                    child += 1
+                if heap[child] >= value:
+                    break
+                heap[k] = heap[child]
+                k = child
+            heap[k] = value
+    second = heap[1] if count == 2 or heap[1] <= heap[2] else heap[2]
+    return heap[0], second
+
+
 def _largest_blob(mask, opening_px):
     opened = cv2.morphologyEx(mask.astype(np.uint8), cv2.MORPH_OPEN, _disc(opening_px))
-    count, labels, stats, _ = cv2.connectedComponentsWithStats(opened, connectivity=8)
+    # the same labels as connectedComponentsWithStats gives, and its areas counted from
+    # them: OpenCV's statistics made the labelling seven times as long (0.56 ms a frame)
+    count, labels = cv2.connectedComponents(opened, connectivity=8)
     if count < 2:
         return None
-    return labels == 1 + np.argmax(stats[1:, cv2.CC_STAT_AREA])
+    return labels == 1 + np.argmax(np.bincount(labels.ravel(), minlength=count)[1:])
 
 
 def _ridge_strength(darkness, scale_px):
@@ -291,7 +346,7 @@ def _thin(image):
     return img
 
 
-_NEIGHBOURS = [(-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)]
+_CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
 
 
 def _longest_path_from(skeleton, body_zone):
@@ -300,27 +355,55 @@ def _longest_path_from(skeleton, body_zone):
     ys, xs = np.nonzero(skeleton)
     if len(xs) == 0:
         return None
-    body_y, body_x = np.nonzero(body_zone)
-    nearest = _nearest_to(xs, ys, body_x, body_y)
-    start = (ys[nearest], xs[nearest])
-    parent = {start: None}
-    queue = deque([start])
-    last = start
+    inside = np.flatnonzero(body_zone[ys, xs])
+    if len(inside):
+        nearest = inside[0]
+    else:
+        # the zone pixel nearest a pixel outside the zone has a 4-neighbour outside it (the
+        # neighbour towards the pixel would be nearer), so only those need be searched
+        edge = body_zone & ~cv2.erode(body_zone.astype(np.uint8), _CROSS).astype(bool)
+        edge_y, edge_x = np.nonzero(edge)
+        nearest = _nearest_to(xs, ys, edge_x, edge_y)
+    return _breadth_first_path(skeleton, ys[nearest], xs[nearest])
+
+
+@njit(cache=True)
+def _breadth_first_path(skeleton, start_y, start_x):
+    """The path (k, 2) as (x, y) from (start_x, start_y) to the pixel of ``skeleton`` (h, w)
+    that a breadth-first search over its nonzero 8-neighbours reaches last, neighbours
+    taken row by row from the top left: a farthest pixel, and the path to it a shortest one.
+    Compiled: as a Python loop over a dict of parents it took 3 % of the tracking."""
     h, w = skeleton.shape
-    while queue:
-        last = queue.popleft()
-        y, x = last
-        for dy, dx in _NEIGHBOURS:
-            n = (y + dy, x + dx)
-            if 0 <= n[0] < h and 0 <= n[1] < w and skeleton[n] and n not in parent:
-                parent[n] = last
-                queue.append(n)
-    path = []
+    parent = np.full(h * w, -2, np.int64)  # −2 unvisited, −1 the start
+    queue = np.empty(h * w, np.int64)
+    start = start_y * w + start_x
+    parent[start] = -1
+    queue[0] = start
+    head, tail = 0, 1
+    last = start
+    while head < tail:
+        last = queue[head]
+        head += 1
+        y, x = last // w, last % w
+        for dy in range(-1, 2):
+            for dx in range(-1, 2):
+                ny, nx = y + dy, x + dx
+                if (dy != 0 or dx != 0) and 0 <= ny < h and 0 <= nx < w and skeleton[ny, nx] != 0 \
+                        and parent[ny * w + nx] == -2:
+                    parent[ny * w + nx] = last
+                    queue[tail] = ny * w + nx
+                    tail += 1
+    length = 0
     node = last
-    while node is not None:
-        path.append((node[1], node[0]))
+    while node != -1:
+        length += 1
         node = parent[node]
-    return np.array(path[::-1])
+    path = np.empty((length, 2), np.int64)
+    node = last
+    for k in range(length - 1, -1, -1):
+        path[k, 0], path[k, 1] = node % w, node // w
+        node = parent[node]
+    return path
 
 
 @njit(cache=True)
