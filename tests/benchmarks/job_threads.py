@@ -14,18 +14,11 @@ Run: python tests/benchmarks/job_threads.py [JOB ...] [--repeats N]
 
 import argparse
 import statistics
-import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
-import pandas as pd
-
+from workflow_copy import benchmark_seconds, copy_workflow, snakemake  # tests/benchmarks/
 from yardstick import lu_seconds_default_threads  # tests/benchmarks/
-
-REPOSITORY = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPOSITORY / "tests"))
-from conftest import copy_workflow  # noqa: E402 (the tests' copy of the workflow's own files)
 
 #: name: (rule, output, benchmark record below results/benchmarks/)
 JOBS = {
@@ -42,17 +35,12 @@ JOBS = {
 }
 
 
-def snakemake(root, *arguments, target):
-    subprocess.run([sys.executable, "-m", "snakemake", "--configfile", "config/config.yaml", *arguments, "--", target],
-                   cwd=root, check=True, capture_output=True, text=True)
-
-
 def job_seconds(root, job, threads):
     """The job's seconds on ``threads`` threads, alone on the machine, from its benchmark record."""
     rule, output, record = JOBS[job]
     (root / output).unlink(missing_ok=True)
-    snakemake(root, "--cores", str(threads), "--set-threads", f"{rule}={threads}", target=output)
-    return float(pd.read_csv(root / "results" / "benchmarks" / record, sep="\t")["s"].iloc[-1])
+    snakemake(root, "--cores", str(threads), "--set-threads", f"{rule}={threads}", targets=[output])
+    return benchmark_seconds(root, record)
 
 
 def main(jobs, repeats):
@@ -61,7 +49,7 @@ def main(jobs, repeats):
     with tempfile.TemporaryDirectory() as folder:
         root = copy_workflow(Path(folder) / "workflow")
         for job in jobs:
-            snakemake(root, "--cores", "2", target=JOBS[job][1])  # its inputs, and the kernels compiled
+            snakemake(root, "--cores", "2", targets=[JOBS[job][1]])  # its inputs, and the kernels compiled
             times = {2: [], 1: []}
             for _ in range(repeats):
                 for threads in times:

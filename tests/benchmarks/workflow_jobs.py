@@ -20,7 +20,6 @@ Run: python tests/benchmarks/workflow_jobs.py [long_time] [phase_plane] [near_co
 (default: all three; --keep leaves the workflow copy and its results in DIR).
 """
 
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -28,11 +27,8 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from workflow_copy import benchmark_seconds, copy_workflow, snakemake  # tests/benchmarks/
 from yardstick import lu_seconds_default_threads  # tests/benchmarks/
-
-REPOSITORY = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPOSITORY / "tests"))
-from conftest import copy_workflow  # noqa: E402 (the tests' copy of the workflow's own files)
 
 SIZE = 984
 NEAR_WALL = {"mode": "pusher", "theta_over_pi": 0.5, "h": 0.4, "wall_force": 10000.0}
@@ -43,13 +39,9 @@ RUNS = {"bench_near_wall_2": 2, "bench_near_wall_6": 6}
 WARM_UP = {"bench_warm_up": {**NEAR_WALL, "h": 0.5, "beats": 1}}
 
 
-def snakemake(root, cores, *targets):
-    subprocess.run([sys.executable, "-m", "snakemake", "--cores", str(cores), "--configfile", "config/config.yaml",
-                    "bench.yaml", "--", *targets], cwd=root, check=True, capture_output=True, text=True)
-
-
-def seconds(root, record):
-    return float(pd.read_csv(root / "results" / "benchmarks" / record, sep="\t")["s"].iloc[-1])
+def run(root, cores, *targets):
+    """Snakemake on ``cores`` cores with the paper config and the benchmark's runs."""
+    snakemake(root, "--cores", str(cores), targets=targets, configfiles=("config/config.yaml", "bench.yaml"))
 
 
 def main(parts, keep=None):
@@ -60,23 +52,23 @@ def main(parts, keep=None):
         config = yaml.safe_load((root / "config" / "config.yaml").read_text())
         runs = {name: {**NEAR_WALL, "beats": beats} for name, beats in RUNS.items()}
         (root / "bench.yaml").write_text(yaml.safe_dump({"long_time": {"runs": {**runs, **WARM_UP}}}))
-        snakemake(root, 1, *(f"results/trajectories/{name}.parquet" for name in WARM_UP))
+        run(root, 1, *(f"results/trajectories/{name}.parquet" for name in WARM_UP))
         if "long_time" in parts:
-            snakemake(root, 1, *(f"results/trajectories/{name}.parquet" for name in RUNS))
-            beat = (seconds(root, "trajectories/bench_near_wall_6.tsv")
-                    - seconds(root, "trajectories/bench_near_wall_2.tsv")) / 4
+            run(root, 1, *(f"results/trajectories/{name}.parquet" for name in RUNS))
+            beat = (benchmark_seconds(root, "trajectories/bench_near_wall_6.tsv")
+                    - benchmark_seconds(root, "trajectories/bench_near_wall_2.tsv")) / 4
             print(f"one beat near the wall in a long-time run job: {beat:.2f} s = {beat / lu:.0f} LU")
         if "phase_plane" in parts:
-            snakemake(root, 1, "results/phase_planes/puller.parquet")
+            run(root, 1, "results/phase_planes/puller.parquet")
             chunks = sorted((root / "results" / "benchmarks" / "phase_planes" / "puller").glob("*.tsv"))
-            plane = sum(float(pd.read_csv(path, sep="\t")["s"].iloc[-1]) for path in chunks)
+            plane = sum(benchmark_seconds(root, path.relative_to(root / "results" / "benchmarks")) for path in chunks)
             angles = config["phase_planes"]["planes"]["puller"]["theta_over_pi"]["points"]
             print(f"the puller's phase plane: {len(chunks)} chunk jobs, {plane:.0f} job-seconds; one angle "
                   f"{plane / angles:.1f} s = {plane / angles / lu:.0f} LU")
         if "near_contact" in parts:
-            snakemake(root, 2, "results/tables/near_contact_convergence.csv")
+            run(root, 2, "results/tables/near_contact_convergence.csv")
             records = sorted((root / "results" / "benchmarks" / "validation").glob("near_contact_*.tsv"))
-            jobs = [float(pd.read_csv(path, sep="\t")["s"].iloc[-1]) for path in records]
+            jobs = [benchmark_seconds(root, path.relative_to(root / "results" / "benchmarks")) for path in records]
             table = pd.read_csv(root / "results" / "tables" / "near_contact_convergence.csv")
             print(f"near-contact study: {len(jobs)} jobs, {sum(jobs) / 60:.1f} job-minutes "
                   f"({', '.join(f'{job:.0f}' for job in jobs)} s); {int(table['converged'].sum())} of {len(table)} "
