@@ -204,7 +204,8 @@ def _upper_percentile(image, percent):
     v = (n − 1) percent/100, interpolated in float32 with the weights 1 − γ and γ (γ = v − ⌊v⌋,
     rounded from float64), as NumPy's ``_lerp`` does. The two are found among the n − ⌊v⌋
     largest values by a compiled heap in one pass: for the body's 99.9th percentile of a
-    256 × 256 frame 0.06 ms, against 0.6 ms for NumPy's partition of a copy (unit test)."""
+    256 × 256 frame 0.06 ms, against 0.6 ms for NumPy's partition of a copy (the same to the
+    bit: unit test)."""
     values = image.ravel()
     virtual = (values.size - 1) * (percent / 100)
     below = math.floor(virtual)
